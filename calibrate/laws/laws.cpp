@@ -1,0 +1,64 @@
+#include "calibrate/laws/laws.hpp"
+
+#include "common/errors.hpp"
+
+namespace regoseis::laws {
+
+double AttenuationLaw::a_per_m(double v, double p) const {
+  const auto& c = coefficients;
+  return std::exp(c[0] + c[1] * std::log(v) + c[2] * std::log(p));
+}
+
+double AttenuationLaw::ln_a_uncertainty(double v, double p) const {
+  // Var(ln a) = g^T C g with g = (1, ln v, ln p): the fit's covariance propagated.
+  const double g[3] = {1.0, std::log(v), std::log(p)};
+  double var = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) var += g[i] * covariance[static_cast<std::size_t>(3 * i + j)] * g[j];
+  return std::sqrt(std::max(var, 0.0));
+}
+
+bool AttenuationLaw::covers(double v, double p) const {
+  if (is_constant() && std::isnan(kick_speed_m_s.min)) return true;
+  return kick_speed_m_s.contains(v) && pressure_pa.contains(p);
+}
+
+double WaveSpeedLaw::pressure_rise_pa(double kick_m_s) const {
+  return rise_coefficient_pa * std::pow(kick_m_s, rise_exponent);
+}
+
+double WaveSpeedLaw::speed_m_s(double p, double kick_m_s) const {
+  const double total = p + pressure_rise_pa(kick_m_s);
+  const double v2 = intercept_m2_s2.value + slope.value * std::pow(total, power);
+  return std::sqrt(std::max(v2, 0.0));
+}
+
+bool WaveSpeedLaw::covers(double p, double kick_m_s) const {
+  return pressure_pa.contains(p) && kick_speed_m_s.contains(kick_m_s);
+}
+
+const PackingLaws& Calibration::packing(const std::string& name) const {
+  std::string names;
+  for (const auto& p : packings) {
+    if (p.packing == name) return p;
+    names += (names.empty() ? "" : ", ") + p.packing;
+  }
+  throw ConfigError("packing", "a packing present in the calibration (" + names + ")",
+                    "\"" + name + "\"");
+}
+
+Calibration study_round_law() {
+  Calibration c;
+  c.source = "built-in study round law";
+  c.provenance = "a = 0.1 per metre with R^-2 spreading (the study's round number, SPEC section 3)";
+  c.round_law = true;
+  for (const char* name : {"rcp", "hcp"}) {
+    PackingLaws p;
+    p.packing = name;
+    p.attenuation.coefficients = {std::log(0.1), 0.0, 0.0};
+    c.packings.push_back(p);
+  }
+  return c;
+}
+
+}  // namespace regoseis::laws

@@ -1,0 +1,1 @@
+add_library(regoseis_dem INTERFACE)

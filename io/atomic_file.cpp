@@ -1,0 +1,107 @@
+#include "io/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/errors.hpp"
+
+namespace regoseis::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string errno_text(int e) { return std::strerror(e); }
+
+void fsync_path(const std::string& p, bool directory) {
+  const int fd = ::open(p.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+std::string remedy_for(int e) {
+  switch (e) {
+    case ENOSPC: return "The disk is full: free space or write elsewhere";
+    case EROFS: return "The file system is read-only: choose another output folder";
+    case EACCES:
+    case EPERM: return "Permission denied: choose a folder you can write to";
+    default: return "Check the path and the disk";
+  }
+}
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path, bool overwrite) : path_(std::move(path)) {
+  const fs::path target(path_);
+  fs::path dir = target.parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw IoError(path_, "the folder " + dir.string() + " does not exist", "Create it first");
+  if (fs::exists(target, ec) && !overwrite)
+    throw IoError(path_, "the file exists already",
+                  "Pass --overwrite to replace it, or choose another name");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw IoError(path_, "the folder " + dir.string() + " is not writable (" + errno_text(errno) + ")",
+                  remedy_for(errno));
+  temp_ = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) std::remove(temp_.c_str());
+}
+
+void AtomicFile::commit() {
+  fsync_path(temp_, false);
+  if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
+    const int e = errno;
+    throw IoError(path_, "cannot move the finished file into place (" + errno_text(e) + ")",
+                  remedy_for(e));
+  }
+  committed_ = true;
+  fs::path dir = fs::path(path_).parent_path();
+  fsync_path(dir.empty() ? "." : dir.string(), true);
+}
+
+void write_text_atomically(const std::string& path, const std::string& text, bool overwrite) {
+  AtomicFile f(path, overwrite);
+  {
+    const int fd = ::open(f.temp_path().c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) {
+      const int e = errno;
+      throw IoError(path, "cannot create a temporary file (" + errno_text(e) + ")", remedy_for(e));
+    }
+    std::size_t done = 0;
+    while (done < text.size()) {
+      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        const int e = errno;
+        ::close(fd);
+        throw IoError(path, "write failed (" + errno_text(e) + ")", remedy_for(e));
+      }
+      done += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+      const int e = errno;
+      throw IoError(path, "cannot flush the file to disk (" + errno_text(e) + ")", remedy_for(e));
+    }
+  }
+  f.commit();
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path, "cannot open the file for reading", "Check the path and its permissions");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace regoseis::io
