@@ -184,8 +184,23 @@ const toml::node* TomlTable::get(const std::string& key) {
 
 const toml::node* TomlTable::require(const std::string& key, const std::string& expected) {
   const toml::node* n = get(key);
-  if (!n) throw ConfigError(dotted(key), expected, "no such key (it is required)", location());
-  return n;
+  if (n) return n;
+  // A required key is most often missing because it was misspelt: name the
+  // spelling found and point at it, rather than at the table.
+  std::vector<std::string> unread;
+  std::vector<toml::source_region> where;
+  for (const auto& [k, node] : *table_) {
+    const std::string name(k.str());
+    if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
+    unread.push_back(name);
+    where.push_back(k.source());
+  }
+  if (auto s = nearest(key, unread)) {
+    const auto i = static_cast<std::size_t>(std::find(unread.begin(), unread.end(), *s) - unread.begin());
+    throw ConfigError(dotted(key), expected,
+                      "no such key (it is required); is '" + *s + "' a misspelling of it?", at(file_, where[i]));
+  }
+  throw ConfigError(dotted(key), expected, "no such key (it is required)", location());
 }
 
 void TomlTable::allow(const std::vector<std::string>& keys) {

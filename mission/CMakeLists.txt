@@ -1,2 +1,17 @@
-# mission: applies calibrated laws to mission events. Links the laws, never the DEM.
-add_library(regoseis_mission INTERFACE)
+# mission: applies calibrated laws to mission events. Links the laws (calibrate/laws)
+# and io/common only, never the DEM, the column or the rest of calibrate/.
+include(GNUInstallDirs)
+add_library(regoseis_mission STATIC
+  body.cpp
+  calibration_source.cpp
+  mission.cpp
+  ode.cpp
+  propagation.cpp
+  report.cpp
+  scenario.cpp
+  thresholds.cpp)
+target_link_libraries(regoseis_mission PUBLIC regoseis_laws regoseis_io regoseis_common)
+# Where `calibration = "default"` looks for the shipped calibration, first found wins.
+target_compile_definitions(regoseis_mission PRIVATE
+  REGOSEIS_SOURCE_DEFAULT_CALIBRATION="${PROJECT_SOURCE_DIR}/scenarios/calibration/default_calibration.h5"
+  REGOSEIS_INSTALLED_DEFAULT_CALIBRATION="${CMAKE_INSTALL_FULL_DATADIR}/regoseis/calibration/default_calibration.h5")

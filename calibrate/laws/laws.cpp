@@ -1,17 +1,37 @@
 #include "calibrate/laws/laws.hpp"
 
+#include <algorithm>
+
 #include "common/errors.hpp"
 
 namespace regoseis::laws {
 
 double AttenuationLaw::a_per_m(double v, double p) const {
-  const auto& c = coefficients;
-  return std::exp(c[0] + c[1] * std::log(v) + c[2] * std::log(p));
+  return std::exp(ln_a_at_logs(std::log(v), std::log(p)));
 }
 
 double AttenuationLaw::ln_a_uncertainty(double v, double p) const {
+  return ln_a_uncertainty_at_logs(std::log(v), std::log(p));
+}
+
+double AttenuationLaw::ln_a_at_logs(double ln_v, double ln_p) const {
+  const auto& c = coefficients;
+  // Skipping zero coefficients keeps 0 * ln(0) = NaN out of a constant law.
+  double ln_a = c[0];
+  if (c[1] != 0.0) ln_a += c[1] * ln_v;
+  if (c[2] != 0.0) ln_a += c[2] * ln_p;
+  return ln_a;
+}
+
+double AttenuationLaw::ln_a_uncertainty_at_logs(double ln_v, double ln_p) const {
   // Var(ln a) = g^T C g with g = (1, ln v, ln p): the fit's covariance propagated.
-  const double g[3] = {1.0, std::log(v), std::log(p)};
+  double g[3] = {1.0, ln_v, ln_p};
+  for (int i = 1; i < 3; ++i) {
+    bool zero_row = true;
+    for (int j = 0; j < 3; ++j)
+      if (covariance[static_cast<std::size_t>(3 * i + j)] != 0.0) zero_row = false;
+    if (zero_row) g[i] = 0.0;  // no uncertainty in this variable: its value cannot matter
+  }
   double var = 0.0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) var += g[i] * covariance[static_cast<std::size_t>(3 * i + j)] * g[j];

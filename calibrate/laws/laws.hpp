@@ -38,6 +38,14 @@ struct AttenuationLaw {
   double a_per_m(double v, double p) const;
   /// One-sigma uncertainty of ln a at (v, p), from the covariance.
   double ln_a_uncertainty(double v, double p) const;
+  /// ln a from ln v and ln p: the same law in log space, for callers that carry
+  /// logarithms (a ground speed far from the source underflows a double long
+  /// before its logarithm does). A term whose coefficient is zero is skipped, so
+  /// the constant law accepts any v and p, even 0.
+  double ln_a_at_logs(double ln_v, double ln_p) const;
+  /// One-sigma uncertainty of ln a from ln v and ln p; a variable whose row of
+  /// the covariance is zero contributes nothing, whatever its value.
+  double ln_a_uncertainty_at_logs(double ln_v, double ln_p) const;
   bool is_constant() const { return coefficients[1] == 0.0 && coefficients[2] == 0.0; }
   /// Inside the sweep's range (a constant law with no range is valid everywhere).
   bool covers(double v, double p) const;

@@ -1,0 +1,236 @@
+#include "mission/propagation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/errors.hpp"
+
+namespace regoseis::mission {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// ln a and its sigma depend on neither v nor P: the closed form is exact.
+bool independent_of_v_and_p(const laws::AttenuationLaw& att) {
+  if (!att.is_constant()) return false;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      if ((i > 0 || j > 0) && att.covariance[3 * i + j] != 0.0) return false;
+  return true;
+}
+
+double sign_of(Band b) { return b == Band::Low ? -1.0 : (b == Band::High ? 1.0 : 0.0); }
+}  // namespace
+
+void Source::validate() const {
+  if (!(std::isfinite(speed_m_s) && speed_m_s > 0))
+    throw ConfigError("event.speed_m_s", "a number > 0 [m/s]", format_value(speed_m_s));
+  if (!(std::isfinite(radius_m) && radius_m > 0))
+    throw ConfigError("event.source_radius_m", "a number > 0 [m]", format_value(radius_m));
+}
+
+void validate_distances(const std::vector<double>& distances_m, const std::string& key) {
+  if (distances_m.empty()) throw ConfigError(key, "at least one distance [m]", "none");
+  for (double r : distances_m)
+    if (!(std::isfinite(r) && r > 0)) throw ConfigError(key, "distances > 0 [m]", format_value(r));
+}
+
+Propagation::Propagation(const laws::PackingLaws& laws, const Source& source,
+                         const PathPressure& pressure, double reach_m, PropagationOptions options)
+    : laws_(laws), source_(source), pressure_(pressure), reach_m_(reach_m), options_(options) {
+  source_.validate();
+  if (!(std::isfinite(reach_m_) && reach_m_ >= source_.radius_m)) reach_m_ = source_.radius_m;
+  const auto& att = laws_.attenuation;
+  closed_form_ = options_.closed_form_when_exact && independent_of_v_and_p(att);
+
+  const double rs = source_.radius_m;
+  const double ln_v0 = std::log(source_.speed_m_s);
+  const double ln_ps = std::log(pressure_.at(rs));
+  ln_a_source_ = att.ln_a_at_logs(ln_v0, ln_ps);
+  sigma_source_ = att.ln_a_uncertainty_at_logs(ln_v0, ln_ps);
+
+  // Inside the source radius the ground moves at the source speed v0; only the
+  // travel time is integrated there (the attenuation law is not applied).
+  if (has_wave_speed()) {
+    const auto inner_rhs = [this](double r, const std::array<double, 1>&) {
+      return std::array<double, 1>{1.0 / laws_.wave_speed->speed_m_s(pressure_.at(r), source_.speed_m_s)};
+    };
+    t_source_ = integrate_piecewise<1>(inner_rhs, 0.0, {0.0}, rs, inner_)[0];
+  }
+
+  // Starting value: the constant-a law up to the source radius, F(R_s) = a^R_s R_s^-2.
+  State y0;
+  for (Band b : {Band::Low, Band::Central, Band::High})
+    y0[static_cast<std::size_t>(b)] = rs * (ln_a_source_ + sign_of(b) * sigma_source_) - 2.0 * std::log(rs);
+  y0[3] = t_source_;
+  const auto f = [this](double r, const State& y) { return rhs(r, y); };
+  integrate_piecewise<4>(f, rs, y0, reach_m_, path_);
+}
+
+template <std::size_t N, class F>
+std::array<double, N> Propagation::integrate_piecewise(const F& f, double x0, std::array<double, N> y,
+                                                       double x1, std::vector<OdePoint<N>>& steps) const {
+  // Stop at every kink of the pressure profile, so that no step straddles one;
+  // the stored steps then start and end there and later evaluations, which
+  // integrate within one stored step, never cross a kink either.
+  std::vector<double> ends;
+  for (double b : pressure_.breakpoints())
+    if (b > x0 && b < x1) ends.push_back(b);
+  ends.push_back(x1);
+  double x = x0;
+  for (double e : ends) {
+    std::vector<OdePoint<N>> piece;
+    y = integrate_dopri5<N>(f, x, y, e, options_.tolerance, &piece);
+    steps.insert(steps.end(), steps.empty() ? piece.begin() : piece.begin() + 1, piece.end());
+    x = e;
+  }
+  return y;
+}
+
+double Propagation::ln_a_band(double ln_v, double p, Band b) const {
+  const auto& att = laws_.attenuation;
+  const double ln_p = std::log(p);
+  double ln_a = att.ln_a_at_logs(ln_v, ln_p);
+  if (b != Band::Central) ln_a += sign_of(b) * att.ln_a_uncertainty_at_logs(ln_v, ln_p);
+  return ln_a;
+}
+
+Propagation::State Propagation::rhs(double r, const State& y) const {
+  // d ln F / dR = ln a(v(R), P(R)) - 2/R with v = v0 exp(ln F / 2): each band
+  // feels its own shaking speed.
+  const double p = pressure_.at(r);
+  const double ln_v0 = std::log(source_.speed_m_s);
+  State d;
+  for (Band b : {Band::Low, Band::Central, Band::High}) {
+    const std::size_t k = static_cast<std::size_t>(b);
+    d[k] = ln_a_band(ln_v0 + 0.5 * y[k], p, b) - 2.0 / r;
+  }
+  d[3] = 0.0;
+  if (has_wave_speed()) {
+    const double v = std::exp(ln_v0 + 0.5 * y[1]);
+    d[3] = 1.0 / laws_.wave_speed->speed_m_s(p, v);
+  }
+  return d;
+}
+
+Propagation::State Propagation::state_at(double r) const {
+  // Integrate from the last stored step at or before r: at most one step's worth,
+  // so the cost is small and the result continuous in r to the tolerance.
+  auto it = std::upper_bound(path_.begin(), path_.end(), r,
+                             [](double x, const OdePoint<4>& p) { return x < p.x; });
+  if (it == path_.begin()) return path_.front().y;
+  --it;
+  if (it->x == r || std::next(it) == path_.end()) return it->y;
+  const auto f = [this](double x, const State& y) { return rhs(x, y); };
+  return integrate_dopri5<4>(f, it->x, it->y, r, options_.tolerance);
+}
+
+double Propagation::ln_energy_factor(double r_m, Band b) const {
+  if (closed_form_) {
+    // F = a^R R^-2 exactly (the study's law), with a -/+ sigma for the band.
+    return r_m * (ln_a_source_ + sign_of(b) * sigma_source_) - 2.0 * std::log(r_m);
+  }
+  return state_at(std::clamp(r_m, source_.radius_m, reach_m_))[static_cast<std::size_t>(b)];
+}
+
+double Propagation::ln_ground_speed(double r_m, Band b) const {
+  return std::log(source_.speed_m_s) + 0.5 * ln_energy_factor(r_m, b);
+}
+
+double Propagation::arrival_time_s(double r_m) const {
+  if (!has_wave_speed()) return kNaN;
+  if (r_m >= source_.radius_m) return state_at(std::min(r_m, reach_m_))[3];
+  auto it = std::upper_bound(inner_.begin(), inner_.end(), r_m,
+                             [](double x, const OdePoint<1>& p) { return x < p.x; });
+  if (it == inner_.begin()) return 0.0;
+  --it;
+  const auto f = [this](double r, const std::array<double, 1>&) {
+    return std::array<double, 1>{1.0 / laws_.wave_speed->speed_m_s(pressure_.at(r), source_.speed_m_s)};
+  };
+  return integrate_dopri5<1>(f, it->x, it->y, r_m, options_.tolerance)[0];
+}
+
+PropagationRow Propagation::row(double r_m) const {
+  PropagationRow row;
+  row.distance_m = r_m;
+  row.pressure_pa = pressure_.at(r_m);
+  // A relative slack of 1e-12 lets a distance written as the source radius count as on it.
+  if (r_m < source_.radius_m * (1.0 - 1e-12)) {
+    row.inside_source_radius = true;
+    row.ln_energy_factor.fill(kNaN);
+    row.energy_factor.fill(kNaN);
+    row.ground_speed_m_s.fill(kNaN);
+    row.ln_energy_factor_constant_a = row.energy_factor_constant_a = row.ground_speed_constant_a_m_s = kNaN;
+    row.wave_speed_m_s = row.arrival_time_s = kNaN;
+    return row;
+  }
+  const double r = std::max(r_m, source_.radius_m);
+  const double v0 = source_.speed_m_s;
+  for (Band b : {Band::Low, Band::Central, Band::High}) {
+    const std::size_t k = static_cast<std::size_t>(b);
+    row.ln_energy_factor[k] = ln_energy_factor(r, b);
+    row.energy_factor[k] = std::exp(row.ln_energy_factor[k]);
+    row.ground_speed_m_s[k] = v0 * std::exp(0.5 * row.ln_energy_factor[k]);
+  }
+  row.ln_energy_factor_constant_a = r * ln_a_source_ - 2.0 * std::log(r);
+  row.energy_factor_constant_a = std::exp(row.ln_energy_factor_constant_a);
+  row.ground_speed_constant_a_m_s = v0 * std::exp(0.5 * row.ln_energy_factor_constant_a);
+  if (has_wave_speed()) {
+    row.wave_speed_m_s = laws_.wave_speed->speed_m_s(row.pressure_pa, row.ground_speed_m_s[1]);
+    row.arrival_time_s = arrival_time_s(r);
+  } else {
+    row.wave_speed_m_s = row.arrival_time_s = kNaN;
+  }
+  return row;
+}
+
+std::vector<PropagationRow> Propagation::rows(const std::vector<double>& distances_m) const {
+  std::vector<PropagationRow> out;
+  out.reserve(distances_m.size());
+  for (double r : distances_m) out.push_back(row(r));
+  return out;
+}
+
+Propagation::CrossingResult Propagation::falls_below(double speed_m_s, Band b) const {
+  const double ln_th = std::log(speed_m_s);
+  const auto g = [&](double r) { return ln_ground_speed(r, b) - ln_th; };
+  const double rs = source_.radius_m;
+  const double gs = g(rs);
+  if (gs <= 0) return {Crossing::InsideSource, 0.0};
+  double lo = rs, glo = gs, hi = reach_m_, ghi = 0;
+  if (closed_form_) {
+    // ln v = ln v0 + R la/2 - ln R: decreasing for la < 0; for la > 0 it falls
+    // until R = 2/la and rises after, so a first crossing lies before that.
+    const double la = ln_a_source_ + sign_of(b) * sigma_source_;
+    if (la > 0) hi = std::clamp(2.0 / la, rs, reach_m_);
+    ghi = g(hi);
+    if (ghi > 0) return {Crossing::BeyondReach, 0.0};
+  } else {
+    // Event location: the first accepted integration step whose end is below.
+    const double ln_v0 = std::log(source_.speed_m_s);
+    const std::size_t k = static_cast<std::size_t>(b);
+    std::size_t i = 1;
+    for (; i < path_.size(); ++i) {
+      const double gi = ln_v0 + 0.5 * path_[i].y[k] - ln_th;
+      if (gi <= 0) {
+        hi = path_[i].x;
+        ghi = gi;
+        break;
+      }
+      lo = path_[i].x;
+      glo = gi;
+    }
+    if (i == path_.size()) return {Crossing::BeyondReach, 0.0};
+  }
+  const double r = brent_root(g, lo, hi, glo, ghi, 1e-14 * hi);
+  return {Crossing::Found, r};
+}
+
+double Propagation::min_ground_speed_m_s() const {
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& p : path_) m = std::min(m, ln_ground_speed(p.x));
+  return std::exp(m);
+}
+
+}  // namespace regoseis::mission

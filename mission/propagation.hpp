@@ -1,0 +1,130 @@
+// Ground speed, energy factor, uncertainty band and arrival time against distance
+// from an impact or touchdown (SPEC section 4; docs/mission.md, "Model").
+// Takes laws and typed figures only; knows no files and no scenarios.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "calibrate/laws/laws.hpp"
+#include "mission/body.hpp"
+#include "mission/ode.hpp"
+
+namespace regoseis::mission {
+
+/// The source of the wave: the impact speed, which the study takes as the speed
+/// of rocks of the impactor's mass at R = 1 m, and the radius from which on the
+/// law is applied.
+struct Source {
+  double speed_m_s = 0;        // v0 [m/s], > 0
+  double radius_m = 1.0;       // R_s [m], > 0: 1 m (the law's normalisation) or a crater radius
+  void validate() const;       // ConfigError naming event.speed_m_s or event.source_radius_m
+};
+
+/// The three curves: ln a - sigma, ln a, ln a + sigma (sigma the calibration's
+/// one-standard-error uncertainty of ln a at the local speed and pressure).
+enum class Band : std::size_t { Low = 0, Central = 1, High = 2 };
+
+struct PropagationOptions {
+  /// With a constant law (a independent of v and P) use the exact closed form
+  /// ln F = R ln a - 2 ln R; false forces the integration (tests compare them).
+  bool closed_form_when_exact = true;
+  OdeTolerance tolerance{};
+};
+
+/// One distance of a table. Inside the source radius only distance_m and
+/// inside_source_radius are meaningful (the rest NaN).
+struct PropagationRow {
+  double distance_m = 0;              // R [m]
+  bool inside_source_radius = false;  // R < R_s: the law is not applied
+  std::array<double, 3> ln_energy_factor{};  // ln F by Band (low, central, high)
+  std::array<double, 3> energy_factor{};     // F = exp(ln F); 0 where it underflows
+  std::array<double, 3> ground_speed_m_s{};  // v = v0 sqrt(F) [m/s]
+  double ln_energy_factor_constant_a = 0;    // R ln a(v0, P(R_s)) - 2 ln R
+  double energy_factor_constant_a = 0;
+  double ground_speed_constant_a_m_s = 0;    // [m/s]
+  double pressure_pa = 0;             // P(R) [Pa]
+  double wave_speed_m_s = 0;          // v_p(P(R), v(R)) [m/s]; NaN without a wave-speed law
+  double arrival_time_s = 0;          // t(R) = int_0^R dR'/v_p [s]; NaN without one
+};
+
+/// The propagation of one event through one packing's laws.
+///
+/// Model (docs/mission.md): F(R) is the energy per unit area at R relative to
+/// the source, normalised at 1 m, and v(R) = v0 sqrt(F(R)). For R >= R_s
+///   d ln F / dR = ln a(v(R), P(R)) - 2 / R,
+///   ln F(R_s)   = R_s ln a(v0, P(R_s)) - 2 ln R_s,
+/// which for a constant a is the study's law F = a^R R^-2. The band integrates
+/// the same equation with ln a -/+ sigma(v, P). Arrival time:
+///   dt/dR = 1 / v_p(P(R), v(R)),  t(0) = 0, with v = v0 inside R_s.
+class Propagation {
+ public:
+  /// Precomputes the path from R_s to `reach_m` (>= R_s): every later
+  /// evaluation at R <= reach_m is an integration over at most one stored step.
+  Propagation(const laws::PackingLaws& laws, const Source& source, const PathPressure& pressure,
+              double reach_m, PropagationOptions options = {});
+
+  const Source& source() const { return source_; }
+  const PathPressure& pressure() const { return pressure_; }
+  double reach_m() const { return reach_m_; }
+  bool closed_form() const { return closed_form_; }
+  bool has_wave_speed() const { return laws_.wave_speed.has_value(); }
+
+  /// ln a and its sigma at the source, (v0, P(R_s)): the constant-a law's figure.
+  double ln_a_source() const { return ln_a_source_; }
+  double sigma_source() const { return sigma_source_; }
+
+  /// ln F(R) for R_s <= R <= reach_m.
+  double ln_energy_factor(double r_m, Band b = Band::Central) const;
+  /// ln v(R) = ln v0 + ln F(R) / 2.
+  double ln_ground_speed(double r_m, Band b = Band::Central) const;
+  /// t(R) [s]; NaN without a wave-speed law. 0 <= R <= reach_m.
+  double arrival_time_s(double r_m) const;
+
+  PropagationRow row(double r_m) const;
+  std::vector<PropagationRow> rows(const std::vector<double>& distances_m) const;
+
+  /// The first distance in [R_s, reach_m] at which the ground speed of band b
+  /// falls to `speed_m_s`, found by Brent's method on the continuous ln v(R)
+  /// (brackets come from the closed form's monotonic pieces, or from the
+  /// integrator's own accepted steps: event location, not a grid).
+  /// Returns nullopt when v(R_s) <= speed (the crossing would lie inside the
+  /// source radius) or v stays above it to reach_m; `where` tells which.
+  enum class Crossing { Found, InsideSource, BeyondReach };
+  struct CrossingResult {
+    Crossing kind = Crossing::Found;
+    double distance_m = 0;  // [m], Found only
+  };
+  CrossingResult falls_below(double speed_m_s, Band b = Band::Central) const;
+
+  /// Smallest central ground speed on [R_s, reach_m] [m/s] (the far end for a
+  /// decaying wave), for the validity check.
+  double min_ground_speed_m_s() const;
+
+ private:
+  using State = std::array<double, 4>;  // ln F low, central, high; t
+  State rhs(double r, const State& y) const;
+  State state_at(double r) const;
+  double ln_a_band(double ln_v, double p, Band b) const;
+  template <std::size_t N, class F>
+  std::array<double, N> integrate_piecewise(const F& f, double x0, std::array<double, N> y, double x1,
+                                            std::vector<OdePoint<N>>& steps) const;
+
+  laws::PackingLaws laws_;
+  Source source_;
+  PathPressure pressure_;
+  double reach_m_;
+  PropagationOptions options_;
+  bool closed_form_ = false;
+  double ln_a_source_ = 0, sigma_source_ = 0;
+  double t_source_ = 0;                      // t(R_s) [s]
+  std::vector<OdePoint<1>> inner_;           // t on [0, R_s]
+  std::vector<OdePoint<4>> path_;            // accepted steps on [R_s, reach_m]
+};
+
+/// Parses nothing, checks a distance list: every value > 0 and finite.
+void validate_distances(const std::vector<double>& distances_m, const std::string& key);
+
+}  // namespace regoseis::mission

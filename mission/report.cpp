@@ -1,0 +1,504 @@
+#include "mission/report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "common/errors.hpp"
+#include "common/provenance.hpp"
+
+namespace regoseis::mission {
+
+namespace {
+
+constexpr double kLn10 = 2.302585092994045684;
+
+std::string fmt(const char* f, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+// Machine formats: full precision, empty (CSV) or null (JSON) when not defined.
+std::string csv_number(double x) { return std::isfinite(x) ? fmt("%.12g", x) : ""; }
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string pressure_words(const MissionResult& r) {
+  if (r.is_table)
+    return r.pressure_given ? "constant " + fmt("%.4g", r.pressure.constant_pa) + " Pa"
+                            : "not stated (the law does not depend on it)";
+  if (r.pressure_model.kind == PressureModel::Kind::NearSurface)
+    return "near surface at " + distance_words(r.pressure_model.depth_m) + " depth: P = rho g h = " +
+           fmt("%.3g", r.pressure.constant_pa) + " Pa";
+  return "homogeneous sphere along the diameter, P = (2 pi/3) G rho^2 (R_b^2 - r^2), floored at rho g h = " +
+         fmt("%.3g", r.pressure.floor_pa) + " Pa (h = " + distance_words(r.pressure_model.depth_m) +
+         "); " + fmt("%.3g", r.pressure.at(r.body->radius_m)) + " Pa at the centre";
+}
+
+std::string body_words(const Body& b) {
+  std::string s = b.name + ": mass " + fmt("%.4g", b.mass_kg) + " kg, radius " + fmt("%.4g", b.radius_m) +
+                  " m, bulk density " + fmt("%.4g", b.bulk_density_kg_m3) + " kg/m^3";
+  if (b.stated_density_kg_m3) s += " (stated " + fmt("%.4g", *b.stated_density_kg_m3) + ")";
+  s += ", g = " + fmt("%.3e", b.gravity_m_s2) + " m/s^2, escape speed " + fmt("%.3g", b.escape_speed_m_s) +
+       " m/s (no spin)";
+  switch (b.derivation) {
+    case BodyDerivation::MassAndRadius: s += "; derived from mass and radius"; break;
+    case BodyDerivation::GmAndRadius: s += "; derived from GM and radius"; break;
+    case BodyDerivation::GravityAndEscapeSpeed: s += "; gravity and escape speed as given"; break;
+  }
+  return s;
+}
+
+std::string event_words(const MissionResult& r) {
+  const Event& e = r.event;
+  if (r.is_table) return "impact at " + speed_words(e.speed_m_s);
+  return e.description + ": " + fmt("%.4g", e.mass_kg) + " kg at " + speed_words(e.speed_m_s) +
+         " (kinetic energy " + fmt("%.3g", e.kinetic_energy_j()) + " J)";
+}
+
+std::string source_words(const MissionResult& r) {
+  std::string s = distance_words(r.event.source_radius_m);
+  if (!r.event.source_radius_note.empty()) s += ": " + r.event.source_radius_note;
+  return s + "; the law is not applied inside it";
+}
+
+std::string model_words(const MissionResult& r) {
+  if (r.closed_form)
+    return "closed form F = a^R R^-2 (a constant, so the integrated law equals it); v = v0 sqrt(F)";
+  return "integrated d ln F/dR = ln a(v(R), P(R)) - 2/R from F(R_s) = a(v0, P)^R_s R_s^-2 "
+         "(Dormand-Prince 5(4), local tolerance 1e-11); v = v0 sqrt(F)";
+}
+
+std::string crossing_kind(const Propagation::CrossingResult& c) {
+  switch (c.kind) {
+    case Propagation::Crossing::Found: return "found";
+    case Propagation::Crossing::InsideSource: return "inside_source_radius";
+    case Propagation::Crossing::BeyondReach: return "beyond_body";
+  }
+  return "";
+}
+
+std::string crossing_words(const Propagation::CrossingResult& c, const MissionResult& r) {
+  switch (c.kind) {
+    case Propagation::Crossing::Found: return distance_words(c.distance_m);
+    case Propagation::Crossing::InsideSource:
+      return "inside the source radius (" + distance_words(r.event.source_radius_m) + ")";
+    case Propagation::Crossing::BeyondReach: return "beyond " + distance_words(r.reach_m) + " (the whole body)";
+  }
+  return "";
+}
+
+std::string threshold_kind(Threshold::Kind k) {
+  switch (k) {
+    case Threshold::Kind::EscapeSpeed: return "escape_speed";
+    case Threshold::Kind::GrainHop: return "grain_hop";
+    case Threshold::Kind::User: return "user";
+  }
+  return "";
+}
+
+std::string far_side_words(const MissionResult& r) {
+  const FarSideResult& f = *r.far_side;
+  std::string s = distance_words(f.distance_m) + ": ground speed " +
+                  scientific_from_ln(f.ln_ground_speed[1], 2) + " m/s";
+  // The verdict has the sentence; here the list of thresholds still exceeded.
+  std::string above;
+  for (std::size_t k = 0; k < r.thresholds.size(); ++k)
+    if (f.exceeds[k]) above += (above.empty() ? "" : ", ") + r.thresholds[k].label;
+  s += above.empty() ? ", below every threshold" : ", above " + above;
+  return s;
+}
+
+std::string wrap(const std::string& text, std::size_t width, const std::string& indent) {
+  std::istringstream in(text);
+  std::string word, line, out;
+  while (in >> word) {
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out += indent + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) out += indent + line + "\n";
+  return out;
+}
+
+// The key-value lines of where a result came from, shared by every format.
+std::vector<std::pair<std::string, std::string>> provenance(const MissionResult& r) {
+  std::vector<std::pair<std::string, std::string>> p;
+  p.emplace_back("made by", version_line());
+  p.emplace_back("scenario", r.is_table ? "none (regoseis table)" : r.scenario_file);
+  const LoadedCalibration& c = r.calibration;
+  p.emplace_back("calibration", c.requested + " (chosen by " + c.origin + ")");
+  if (!c.note.empty()) p.emplace_back("note", c.note);
+  p.emplace_back("laws from", c.laws.source);
+  p.emplace_back("provenance", c.laws.provenance.empty() ? "not recorded" : c.laws.provenance);
+  p.emplace_back("packing", r.packing);
+  p.emplace_back("attenuation", r.attenuation_law);
+  p.emplace_back("wave speed", r.wave_speed_law);
+  p.emplace_back("validity", r.validity);
+  for (const auto& e : r.extrapolation) p.emplace_back("caveat", e);
+  p.emplace_back("model", model_words(r));
+  return p;
+}
+
+// "the study's round law has no wave speed, ...": the law's description without its "none: ".
+std::string no_wave_speed_reason(const MissionResult& r) {
+  const std::string& s = r.wave_speed_law;
+  return s.rfind("none: ", 0) == 0 ? s.substr(6) : s;
+}
+
+std::string ln_to_sci(double ln_x) { return scientific_from_ln(ln_x, 3); }
+
+// ------------------------------------------------------------------ text
+
+std::string render_text(const MissionResult& r) {
+  std::string o;
+  o += (r.is_table ? "regoseis table" : "regoseis mission: " + r.name) + "\n";
+  const auto prov = provenance(r);
+  o += "  made by     " + prov[0].second + "\n";
+  o += "  scenario    " + prov[1].second + "\n";
+  o += "Event       " + event_words(r) + "\n";
+  o += "Source      radius " + source_words(r) + "\n";
+  if (r.body) o += "Body        " + body_words(*r.body) + "\n";
+  o += "Pressure    " + pressure_words(r) + "\n\n";
+
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%10s  %13s  %10s %10s %10s  %13s %11s  %10s\n", "distance", "energy factor",
+                "low", "central", "high", "constant-a F", "constant-a", "arrival");
+  o += buf;
+  std::snprintf(buf, sizeof buf, "%10s  %13s  %32s  %13s %11s  %10s\n", "[m]", "F (law)",
+                "------ ground speed [m/s] ------", "", "v [m/s]", "time [s]");
+  o += buf;
+  for (const PropagationRow& row : r.rows) {
+    if (row.inside_source_radius) {
+      std::snprintf(buf, sizeof buf, "%10.4g  inside the source radius (%s): law not applied\n", row.distance_m,
+                    distance_words(r.event.source_radius_m).c_str());
+      o += buf;
+      continue;
+    }
+    const double ln_v0 = std::log(r.event.speed_m_s);
+    std::string t = std::isfinite(row.arrival_time_s) ? fmt("%.4g", row.arrival_time_s) : "n/a";
+    std::snprintf(buf, sizeof buf, "%10.4g  %13s  %10s %10s %10s  %13s %11s  %10s\n", row.distance_m,
+                  ln_to_sci(row.ln_energy_factor[1]).c_str(),
+                  ln_to_sci(ln_v0 + 0.5 * row.ln_energy_factor[0]).c_str(),
+                  ln_to_sci(ln_v0 + 0.5 * row.ln_energy_factor[1]).c_str(),
+                  ln_to_sci(ln_v0 + 0.5 * row.ln_energy_factor[2]).c_str(),
+                  ln_to_sci(row.ln_energy_factor_constant_a).c_str(),
+                  ln_to_sci(ln_v0 + 0.5 * row.ln_energy_factor_constant_a).c_str(), t.c_str());
+    o += buf;
+  }
+  if (!r.has_wave_speed) o += "  arrival time n/a: " + no_wave_speed_reason(r) + "\n";
+
+  if (!r.is_table) {
+    o += "\nThresholds (distance where the ground speed falls below each; Brent's method on the law)\n";
+    for (const ThresholdResult& t : r.threshold_results) {
+      std::string band;
+      if (t.crossing[0].kind != t.central().kind || t.crossing[2].kind != t.central().kind ||
+          (t.central().kind == Propagation::Crossing::Found &&
+           std::abs(t.crossing[2].distance_m - t.crossing[0].distance_m) > 1e-9 * t.central().distance_m))
+        band = "  band " + crossing_words(t.crossing[0], r) + " to " + crossing_words(t.crossing[2], r);
+      std::snprintf(buf, sizeof buf, "  %-44s %11s   %s%s\n", t.threshold.label.c_str(),
+                    speed_words(t.threshold.speed_m_s).c_str(), crossing_words(t.central(), r).c_str(),
+                    band.c_str());
+      o += buf;
+    }
+    if (r.threshold_results.empty()) o += "  none asked for\n";
+    if (r.far_side) o += "Far side    " + far_side_words(r) + "\n";
+    o += "\nVerdict\n" + wrap(r.verdict, 96, "  ");
+  }
+  o += "\nCalibration\n";
+  for (std::size_t k = 2; k < prov.size(); ++k) {
+    std::string key = prov[k].first;
+    key.resize(12, ' ');
+    const std::string body = wrap(prov[k].second, 84, std::string(14, ' '));
+    o += "  " + key + body.substr(14);
+  }
+  return o;
+}
+
+// ------------------------------------------------------------------ markdown
+
+std::string render_markdown(const MissionResult& r) {
+  std::string o = "# " + (r.is_table ? std::string("regoseis table") : r.name) + "\n\n";
+  const auto prov = provenance(r);
+  o += "- made by: " + prov[0].second + "\n- scenario: `" + prov[1].second + "`\n";
+  o += "- event: " + event_words(r) + "\n- source radius: " + source_words(r) + "\n";
+  if (r.body) o += "- body: " + body_words(*r.body) + "\n";
+  o += "- pressure: " + pressure_words(r) + "\n\n";
+  o += "| distance [m] | energy factor F | v low [m/s] | v central [m/s] | v high [m/s] | constant-a F | "
+       "constant-a v [m/s] | arrival [s] |\n";
+  o += "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  const double ln_v0 = std::log(r.event.speed_m_s);
+  for (const PropagationRow& row : r.rows) {
+    if (row.inside_source_radius) {
+      o += "| " + fmt("%.4g", row.distance_m) + " | inside the source radius | | | | | | |\n";
+      continue;
+    }
+    o += "| " + fmt("%.4g", row.distance_m) + " | " + ln_to_sci(row.ln_energy_factor[1]) + " | " +
+         ln_to_sci(ln_v0 + 0.5 * row.ln_energy_factor[0]) + " | " + ln_to_sci(ln_v0 + 0.5 * row.ln_energy_factor[1]) +
+         " | " + ln_to_sci(ln_v0 + 0.5 * row.ln_energy_factor[2]) + " | " + ln_to_sci(row.ln_energy_factor_constant_a) +
+         " | " + ln_to_sci(ln_v0 + 0.5 * row.ln_energy_factor_constant_a) + " | " +
+         (std::isfinite(row.arrival_time_s) ? fmt("%.4g", row.arrival_time_s) : std::string("n/a")) + " |\n";
+  }
+  if (!r.has_wave_speed) o += "\nArrival time n/a: " + no_wave_speed_reason(r) + ".\n";
+  if (!r.is_table) {
+    o += "\n| threshold | speed | falls below at |\n|---|---:|---|\n";
+    for (const ThresholdResult& t : r.threshold_results)
+      o += "| " + t.threshold.label + " | " + speed_words(t.threshold.speed_m_s) + " | " +
+           crossing_words(t.central(), r) + " |\n";
+    if (r.far_side) o += "\nFar side: " + far_side_words(r) + ".\n";
+    o += "\n**Verdict.** " + r.verdict + "\n";
+  }
+  o += "\n**Calibration.**\n\n";
+  for (std::size_t k = 2; k < prov.size(); ++k) o += "- " + prov[k].first + ": " + prov[k].second + "\n";
+  return o;
+}
+
+// ------------------------------------------------------------------ csv
+
+std::string render_csv(const MissionResult& r) {
+  std::string o;
+  // Provenance first, as '#' comment lines (readers skip them: docs/mission.md).
+  for (const auto& [k, v] : provenance(r)) o += "# " + k + ": " + v + "\n";
+  if (!r.is_table) {
+    o += "# event: " + event_words(r) + "\n";
+    if (r.body) o += "# body: " + body_words(*r.body) + "\n";
+  }
+  o += "# source radius: " + source_words(r) + "\n# pressure: " + pressure_words(r) + "\n";
+  if (!r.is_table) {
+    for (const ThresholdResult& t : r.threshold_results)
+      o += "# threshold: " + t.threshold.label + " = " + csv_number(t.threshold.speed_m_s) +
+           " m/s, falls below at " + crossing_words(t.central(), r) + "\n";
+    if (r.far_side) o += "# far side: " + far_side_words(r) + "\n";
+    o += "# verdict: " + r.verdict + "\n";
+  }
+  const auto& cols = csv_columns();
+  for (std::size_t k = 0; k < cols.size(); ++k) o += (k ? "," : "") + cols[k];
+  o += "\n";
+  for (const PropagationRow& row : r.rows) {
+    const std::vector<std::string> f = {
+        csv_number(row.distance_m),
+        row.inside_source_radius ? "true" : "false",
+        csv_number(row.energy_factor[1]),
+        csv_number(row.ln_energy_factor[1] / kLn10),
+        csv_number(row.ground_speed_m_s[0]),
+        csv_number(row.ground_speed_m_s[1]),
+        csv_number(row.ground_speed_m_s[2]),
+        csv_number(row.energy_factor_constant_a),
+        csv_number(row.ground_speed_constant_a_m_s),
+        csv_number(row.pressure_pa),
+        csv_number(row.wave_speed_m_s),
+        csv_number(row.arrival_time_s)};
+    for (std::size_t k = 0; k < f.size(); ++k) o += (k ? "," : "") + csv_field(f[k]);
+    o += "\n";
+  }
+  return o;
+}
+
+json::Value num_or_null(double x) { return std::isfinite(x) ? json::Value(x) : json::Value(); }
+
+json::Value row_json(const PropagationRow& row) {
+  json::Value j = json::Value::object();
+  j["distance_m"] = row.distance_m;
+  j["inside_source_radius"] = row.inside_source_radius;
+  j["energy_factor"] = num_or_null(row.energy_factor[1]);
+  j["log10_energy_factor"] = num_or_null(row.ln_energy_factor[1] / kLn10);
+  j["energy_factor_low"] = num_or_null(row.energy_factor[0]);
+  j["energy_factor_high"] = num_or_null(row.energy_factor[2]);
+  j["ground_speed_low_m_s"] = num_or_null(row.ground_speed_m_s[0]);
+  j["ground_speed_m_s"] = num_or_null(row.ground_speed_m_s[1]);
+  j["ground_speed_high_m_s"] = num_or_null(row.ground_speed_m_s[2]);
+  j["energy_factor_constant_a"] = num_or_null(row.energy_factor_constant_a);
+  j["ground_speed_constant_a_m_s"] = num_or_null(row.ground_speed_constant_a_m_s);
+  j["pressure_pa"] = num_or_null(row.pressure_pa);
+  j["wave_speed_m_s"] = num_or_null(row.wave_speed_m_s);
+  j["arrival_time_s"] = num_or_null(row.arrival_time_s);
+  return j;
+}
+
+}  // namespace
+
+const std::vector<std::string>& csv_columns() {
+  static const std::vector<std::string> cols = {
+      "distance_m", "inside_source_radius", "energy_factor", "log10_energy_factor",
+      "ground_speed_low_m_s", "ground_speed_m_s", "ground_speed_high_m_s", "energy_factor_constant_a",
+      "ground_speed_constant_a_m_s", "pressure_pa", "wave_speed_m_s", "arrival_time_s"};
+  return cols;
+}
+
+Format parse_format(const std::string& name) {
+  if (name == "text") return Format::Text;
+  if (name == "csv") return Format::Csv;
+  if (name == "json") return Format::Json;
+  if (name == "markdown") return Format::Markdown;
+  throw ConfigError("--format", "one of text, csv, json, markdown", "\"" + name + "\"");
+}
+
+json::Value to_json(const MissionResult& r) {
+  json::Value j = json::Value::object();
+  const BuildInfo b = build_info();
+  j["regoseis"]["version"] = b.version;
+  j["regoseis"]["git_commit"] = b.git_commit;
+  j["kind"] = r.is_table ? "table" : "mission";
+  j["name"] = r.name;
+  j["scenario_file"] = r.is_table ? json::Value() : json::Value(r.scenario_file);
+  json::Value& e = j["event"];
+  e["description"] = r.event.description;
+  if (!r.is_table) {
+    e["mass_kg"] = r.event.mass_kg;
+    e["kinetic_energy_j"] = r.event.kinetic_energy_j();
+  }
+  e["speed_m_s"] = r.event.speed_m_s;
+  e["source_radius_m"] = r.event.source_radius_m;
+  e["source_radius_note"] = r.event.source_radius_note;
+  if (r.body) {
+    json::Value& bj = j["body"];
+    bj["name"] = r.body->name;
+    bj["mass_kg"] = r.body->mass_kg;
+    bj["radius_m"] = r.body->radius_m;
+    bj["bulk_density_kg_m3"] = r.body->bulk_density_kg_m3;
+    bj["stated_density_kg_m3"] = r.body->stated_density_kg_m3 ? json::Value(*r.body->stated_density_kg_m3) : json::Value();
+    bj["gravity_m_s2"] = r.body->gravity_m_s2;
+    bj["escape_speed_m_s"] = r.body->escape_speed_m_s;
+  }
+  json::Value& pj = j["pressure"];
+  pj["description"] = pressure_words(r);
+  pj["model"] = r.is_table ? "constant"
+                           : (r.pressure_model.kind == PressureModel::Kind::Sphere ? "sphere" : "near_surface");
+  if (!r.is_table) pj["depth_m"] = r.pressure_model.depth_m;
+  j["reach_m"] = r.reach_m;
+
+  json::Value& c = j["calibration"];
+  c["requested"] = r.calibration.requested;
+  c["origin"] = r.calibration.origin;
+  c["note"] = r.calibration.note;
+  c["fell_back_to_round_law"] = r.calibration.fell_back_to_round_law;
+  c["source"] = r.calibration.laws.source;
+  c["provenance"] = r.calibration.laws.provenance;
+  c["round_law"] = r.calibration.laws.round_law;
+  c["packing"] = r.packing;
+  c["attenuation_law"] = r.attenuation_law;
+  c["wave_speed_law"] = r.wave_speed_law;
+  c["validity"] = r.validity;
+  json::Value ex = json::Value::array();
+  for (const auto& n : r.extrapolation) ex.push_back(n);
+  c["extrapolation"] = ex;
+  c["ln_a_at_source"] = r.ln_a_source;
+  c["sigma_ln_a_at_source"] = r.sigma_source;
+  c["model"] = model_words(r);
+
+  json::Value rows = json::Value::array();
+  for (const PropagationRow& row : r.rows) rows.push_back(row_json(row));
+  j["rows"] = rows;
+
+  if (!r.is_table) {
+    json::Value th = json::Value::array();
+    for (const ThresholdResult& t : r.threshold_results) {
+      json::Value tj = json::Value::object();
+      tj["label"] = t.threshold.label;
+      tj["kind"] = threshold_kind(t.threshold.kind);
+      tj["speed_m_s"] = t.threshold.speed_m_s;
+      tj["result"] = crossing_kind(t.central());
+      const auto d = [](const Propagation::CrossingResult& x) {
+        return x.kind == Propagation::Crossing::Found ? json::Value(x.distance_m) : json::Value();
+      };
+      tj["distance_m"] = d(t.central());
+      tj["distance_low_m"] = d(t.crossing[0]);
+      tj["distance_high_m"] = d(t.crossing[2]);
+      tj["result_low"] = crossing_kind(t.crossing[0]);
+      tj["result_high"] = crossing_kind(t.crossing[2]);
+      th.push_back(tj);
+    }
+    j["thresholds"] = th;
+    if (r.far_side) {
+      json::Value& f = j["far_side"];
+      f["distance_m"] = r.far_side->distance_m;
+      f["ground_speed_m_s"] = r.far_side->ground_speed_m_s[1];
+      f["log10_ground_speed"] = r.far_side->ln_ground_speed[1] / kLn10;
+      json::Value ex2 = json::Value::array();
+      for (std::size_t k = 0; k < r.thresholds.size(); ++k) {
+        json::Value x = json::Value::object();
+        x["label"] = r.thresholds[k].label;
+        x["exceeded"] = static_cast<bool>(r.far_side->exceeds[k]);
+        ex2.push_back(x);
+      }
+      f["thresholds"] = ex2;
+    } else {
+      j["far_side"] = json::Value();
+    }
+    j["verdict"] = r.verdict;
+    j["summary"] = r.summary;
+    json::Value& cv = j["curve"];
+    std::vector<double> d, lo, ce, hi, l10;
+    for (const PropagationRow& row : r.curve) {
+      d.push_back(row.distance_m);
+      lo.push_back(row.ground_speed_m_s[0]);
+      ce.push_back(row.ground_speed_m_s[1]);
+      hi.push_back(row.ground_speed_m_s[2]);
+      l10.push_back((std::log(r.event.speed_m_s) + 0.5 * row.ln_energy_factor[1]) / kLn10);
+    }
+    cv["distance_m"] = json::Value(d);
+    cv["ground_speed_low_m_s"] = json::Value(lo);
+    cv["ground_speed_m_s"] = json::Value(ce);
+    cv["ground_speed_high_m_s"] = json::Value(hi);
+    cv["log10_ground_speed"] = json::Value(l10);
+  }
+  return j;
+}
+
+std::string render(const MissionResult& r, Format f) {
+  switch (f) {
+    case Format::Text: return render_text(r);
+    case Format::Markdown: return render_markdown(r);
+    case Format::Csv: return render_csv(r);
+    case Format::Json: return to_json(r).dump(2) + "\n";
+  }
+  return "";
+}
+
+std::string render_summary(const std::vector<SummaryEntry>& entries, Format f) {
+  std::string o;
+  switch (f) {
+    case Format::Text:
+      o += "# " + version_line() + "\n";
+      for (const auto& e : entries) o += e.file + ": " + (e.ok ? "" : "error: ") + e.line + "\n";
+      return o;
+    case Format::Markdown:
+      o += "Made by " + version_line() + ".\n\n| scenario | summary |\n|---|---|\n";
+      for (const auto& e : entries) o += "| `" + e.file + "` | " + (e.ok ? "" : "error: ") + e.line + " |\n";
+      return o;
+    case Format::Csv:
+      o += "# made by: " + version_line() + "\nfile,ok,summary,verdict\n";
+      for (const auto& e : entries)
+        o += csv_field(e.file) + "," + (e.ok ? "true" : "false") + "," + csv_field(e.line) + "," +
+             csv_field(e.verdict) + "\n";
+      return o;
+    case Format::Json: {
+      json::Value j = json::Value::object();
+      j["regoseis"]["version"] = build_info().version;
+      j["regoseis"]["git_commit"] = build_info().git_commit;
+      json::Value a = json::Value::array();
+      for (const auto& e : entries) {
+        json::Value x = json::Value::object();
+        x["file"] = e.file;
+        x["ok"] = e.ok;
+        x[e.ok ? "summary" : "error"] = e.line;
+        x["verdict"] = e.verdict;
+        a.push_back(x);
+      }
+      j["scenarios"] = a;
+      return j.dump(2) + "\n";
+    }
+  }
+  return o;
+}
+
+}  // namespace regoseis::mission

@@ -1,0 +1,208 @@
+#include "mission/scenario.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "common/errors.hpp"
+
+namespace regoseis::mission {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::size_t kMaxRows = 100000;
+
+// start, start + step, ... up to stop (included when it falls on the grid; the
+// slack absorbs round-off in (stop - start) / step).
+std::vector<double> linear_range(double start, double stop, double step, const std::string& key) {
+  const double n_steps = std::floor((stop - start) / step * (1.0 + 1e-12) + 1e-9);
+  if (n_steps + 1 > static_cast<double>(kMaxRows))
+    throw ConfigError(key, "at most " + std::to_string(kMaxRows) + " distances",
+                      format_value(n_steps + 1) + " (start " + format_value(start) + ", stop " +
+                          format_value(stop) + ", step " + format_value(step) + ")");
+  std::vector<double> r;
+  for (std::size_t k = 0; k <= static_cast<std::size_t>(n_steps); ++k)
+    r.push_back(start + static_cast<double>(k) * step);
+  return r;
+}
+
+std::vector<double> parse_distances(io::TomlTable& t) {
+  const bool list = t.has("values_m");
+  const bool range = t.has("start_m") || t.has("stop_m") || t.has("step_m") || t.has("per_decade");
+  if (list == range) {
+    t.allow({"values_m", "start_m", "stop_m", "step_m", "per_decade"});
+    throw ConfigError("distances", "either values_m = [...] or start_m, stop_m with step_m or per_decade",
+                      list ? "both" : "neither", t.location());
+  }
+  if (list) return t.number_array("values_m", io::positive("m"));
+  const double start = t.number("start_m", io::positive("m"));
+  const double stop = t.number("stop_m", io::Bounds{.min = start, .min_open = true, .unit = "m"});
+  if (t.has("step_m") == t.has("per_decade")) {
+    t.allow({"step_m", "per_decade"});
+    throw ConfigError("distances", "exactly one of step_m (linear) or per_decade (logarithmic)",
+                      t.has("step_m") ? "both" : "neither", t.location());
+  }
+  if (t.has("step_m")) return linear_range(start, stop, t.number("step_m", io::positive("m")), t.dotted("step_m"));
+  const auto per_decade = t.integer("per_decade", 1, 1000);
+  std::vector<double> r;
+  const double decades = std::log10(stop / start);
+  const auto n = static_cast<std::size_t>(std::floor(decades * static_cast<double>(per_decade) + 1e-9));
+  for (std::size_t k = 0; k <= n; ++k)
+    r.push_back(start * std::pow(10.0, static_cast<double>(k) / static_cast<double>(per_decade)));
+  if (r.back() < stop * (1 - 1e-9)) r.push_back(stop);
+  return r;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const io::TomlDocument& doc) {
+  Scenario s;
+  s.file = doc.path();
+  s.document = doc;
+  MissionInput& in = s.input;
+  io::TomlTable root = doc.root();
+  in.name = root.string("name");
+  (void)root.string_or("description", "");  // free text for the reader of the file
+
+  // Calibration: "default" (the shipped file, or the round law until there is
+  // one), "study" (the round law), or a file relative to this scenario.
+  const std::string cal = root.string_or("calibration", "default");
+  if (cal == "default") {
+    s.calibration = {CalibrationChoice::Kind::Default, "", "scenario"};
+  } else if (cal == "study") {
+    s.calibration = {CalibrationChoice::Kind::Study, "", "scenario"};
+  } else if (cal.empty()) {
+    throw root.error("calibration", "\"default\", \"study\" or a calibration file path", "an empty string");
+  } else {
+    fs::path p(cal);
+    if (p.is_relative()) p = fs::path(doc.path()).parent_path() / p;
+    s.calibration = {CalibrationChoice::Kind::File, p.lexically_normal().string(), "scenario"};
+  }
+  in.packing = root.string_or("packing", "rcp");
+  if (in.packing.empty()) throw root.error("packing", "a packing name (\"rcp\", \"hcp\")", "an empty string");
+
+  {
+    io::TomlTable e = root.table("event");
+    in.event.description = e.string("description");
+    in.event.mass_kg = e.number("mass_kg", io::positive("kg"));
+    in.event.speed_m_s = e.number("speed_m_s", io::positive("m/s"));
+    in.event.source_radius_m = e.number_or("source_radius_m", 1.0, io::positive("m"));
+    in.event.source_radius_note =
+        e.string_or("source_radius_note", e.has("source_radius_m") ? "" : "the law's normalisation radius (default)");
+    e.finish();
+  }
+  {
+    io::TomlTable b = root.table("body");
+    in.body.name = b.string("name");
+    in.body.mass_kg = b.optional_number("mass_kg", io::positive("kg"));
+    in.body.gm_m3_s2 = b.optional_number("gm_m3_s2", io::positive("m^3/s^2"));
+    in.body.radius_m = b.optional_number("radius_m", io::positive("m"));
+    in.body.bulk_density_kg_m3 = b.optional_number("bulk_density_kg_m3", io::positive("kg/m^3"));
+    in.body.gravity_m_s2 = b.optional_number("gravity_m_s2", io::positive("m/s^2"));
+    in.body.escape_speed_m_s = b.optional_number("escape_speed_m_s", io::positive("m/s"));
+    in.body.density_tolerance = b.number_or("density_tolerance", 0.05, io::open(0, 1, "-"));
+    b.finish();
+  }
+  if (auto p = root.optional_table("pressure")) {
+    const std::string model = p->choice_or("model", "near_surface", {"near_surface", "sphere"});
+    in.pressure.kind = model == "sphere" ? PressureModel::Kind::Sphere : PressureModel::Kind::NearSurface;
+    in.pressure.depth_m = p->number_or("depth_m", 1.0, io::positive("m"));
+    p->finish();
+  }
+  {
+    io::TomlTable d = root.table("distances");
+    in.distances_m = parse_distances(d);
+    d.finish();
+  }
+  if (auto t = root.optional_table("thresholds")) {
+    in.thresholds.escape_speed = t->boolean_or("escape_speed", true);
+    in.thresholds.grain_diameter_m = t->optional_number("grain_diameter_m", io::positive("m"));
+    if (t->has("user_speeds_m_s"))
+      in.thresholds.user_speeds_m_s = t->number_array("user_speeds_m_s", io::positive("m/s"));
+    else
+      t->allow({"user_speeds_m_s"});
+    t->finish();
+  }
+  if (auto f = root.optional_table("far_side")) {
+    in.far_side_distance_m = f->number("distance_m", io::positive("m"));
+    f->finish();
+  }
+  root.finish();
+
+  // Everything that needs no calibration is checked now, so that a bad file
+  // fails before anything is computed or written.
+  try {
+    (void)validate_mission_input(in);
+  } catch (const ConfigError& e) {
+    throw doc.locate(e);
+  }
+  return s;
+}
+
+Scenario read_scenario(const std::string& path) { return parse_scenario(io::TomlDocument::parse_file(path)); }
+
+LoadedCalibration load_scenario_calibration(const Scenario& s, const std::optional<CalibrationChoice>& override,
+                                            const std::vector<std::string>& default_candidates) {
+  const CalibrationChoice& choice = override ? *override : s.calibration;
+  if (!override && choice.kind == CalibrationChoice::Kind::File) {
+    std::error_code ec;
+    if (!fs::exists(choice.path, ec))
+      throw s.document.locate(ConfigError("calibration", "an existing calibration file (relative paths are "
+                                                         "resolved against the scenario's folder)",
+                                          "\"" + choice.path + "\", which does not exist"));
+  }
+  return load_calibration(choice, default_candidates);
+}
+
+MissionResult run_scenario(const Scenario& s, const LoadedCalibration& calibration) {
+  try {
+    MissionResult r = run_mission(s.input, calibration);
+    r.scenario_file = s.file;
+    return r;
+  } catch (const ConfigError& e) {
+    throw s.document.locate(e);
+  }
+}
+
+std::vector<double> parse_distance_list(const std::string& text, const std::string& key) {
+  const auto number = [&](const std::string& part) {
+    const char* b = part.c_str();
+    char* end = nullptr;
+    const double v = std::strtod(b, &end);
+    if (part.empty() || end == b || *end != '\0' || !std::isfinite(v))
+      throw ConfigError(key, "start:stop:step or a comma-separated list of distances [m]",
+                        "\"" + text + "\" (\"" + part + "\" is not a number)");
+    if (!(v > 0)) throw ConfigError(key, "distances > 0 [m]", format_value(v));
+    return v;
+  };
+  const auto split = [](const std::string& t, char sep) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t k = t.find(sep, start);
+      std::string p = t.substr(start, k == std::string::npos ? std::string::npos : k - start);
+      while (!p.empty() && p.front() == ' ') p.erase(p.begin());
+      while (!p.empty() && p.back() == ' ') p.pop_back();
+      parts.push_back(p);
+      if (k == std::string::npos) break;
+      start = k + 1;
+    }
+    return parts;
+  };
+  if (text.find(':') != std::string::npos) {
+    const auto parts = split(text, ':');
+    if (parts.size() != 3)
+      throw ConfigError(key, "start:stop:step (three numbers)", "\"" + text + "\"");
+    const double start = number(parts[0]), stop = number(parts[1]), step = number(parts[2]);
+    if (!(stop >= start)) throw ConfigError(key, "stop >= start", "\"" + text + "\"");
+    return linear_range(start, stop, step, key);
+  }
+  std::vector<double> out;
+  for (const auto& p : split(text, ',')) out.push_back(number(p));
+  if (out.size() > kMaxRows) throw ConfigError(key, "at most " + std::to_string(kMaxRows) + " distances", std::to_string(out.size()));
+  return out;
+}
+
+}  // namespace regoseis::mission
