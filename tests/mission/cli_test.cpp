@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "common/provenance.hpp"
@@ -87,15 +88,28 @@ TEST(MissionCli, CsvAndJsonAreReadBackByPythonAndMatchTheTable) {
   EXPECT_EQ(k, r.rows.size());
 }
 
+// The shipped default calibration, when the calibrate module has shipped one.
+std::optional<std::string> shipped_default() {
+  for (const std::string& p : default_calibration_candidates())
+    if (std::filesystem::exists(p)) return p;
+  return std::nullopt;
+}
+
 TEST(MissionCli, EveryFormatNamesItsProvenance) {
   ScratchDir dir;
+  const auto shipped_cal = shipped_default();
   for (const char* fmt : {"text", "csv", "json", "markdown"}) {
     const auto r = run_command(bin() + " mission " + quoted(shipped("dimorphos_dart.toml")) + " --format " + fmt, dir);
     ASSERT_EQ(r.status, 0) << fmt << r.err;
     EXPECT_NE(r.out.find(build_info().git_commit), std::string::npos) << fmt;
     EXPECT_NE(r.out.find("dimorphos_dart.toml"), std::string::npos) << fmt;
-    EXPECT_NE(r.out.find("built-in study round law"), std::string::npos) << fmt;
-    EXPECT_NE(r.out.find("no shipped calibration yet"), std::string::npos) << fmt;
+    if (shipped_cal) {
+      EXPECT_NE(r.out.find(*shipped_cal), std::string::npos) << fmt;
+    } else {
+      // Until a calibration ships, the default is the round law and says so.
+      EXPECT_NE(r.out.find("built-in study round law"), std::string::npos) << fmt;
+      EXPECT_NE(r.out.find("no shipped calibration yet"), std::string::npos) << fmt;
+    }
     EXPECT_NE(r.out.find("does not reach the far side"), std::string::npos) << fmt;
   }
 }
@@ -248,7 +262,9 @@ TEST(TableCli, CommaListAndFormats) {
     const auto r = run_command(bin() + " table --speed-m-s 2000 --distances-m 1,5,10 --format " + fmt, dir);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find(build_info().git_commit), std::string::npos) << fmt;
-    EXPECT_NE(r.out.find("study's round law"), std::string::npos) << fmt;  // the default says it fell back
+    if (!shipped_default()) {
+      EXPECT_NE(r.out.find("study's round law"), std::string::npos) << fmt;  // the default says it fell back
+    }
   }
 }
 
