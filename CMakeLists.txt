@@ -27,6 +27,7 @@ include(RegoseisProvenance)
 add_subdirectory(common)      # errors, provenance, JSON writer: no physics
 add_subdirectory(io)          # TOML reading with source positions, atomic files, HDF5 helpers
 add_subdirectory(dem_core)    # soft-sphere DEM: knows no files, fits or missions
+add_subdirectory(validation)  # named scenes with closed-form answers (collisions, chains)
 add_subdirectory(column)      # the seismic column experiment built on dem_core
 add_subdirectory(calibrate)   # sweeps of column runs -> laws (calibrate/laws is the result types)
 add_subdirectory(mission)     # applies laws to mission events; never sees the DEM

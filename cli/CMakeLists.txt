@@ -1,3 +1,3 @@
 add_executable(regoseis main.cpp validation_commands.cpp column_commands.cpp
   calibrate_commands.cpp mission_commands.cpp)
-target_link_libraries(regoseis PRIVATE CLI11::CLI11 regoseis_common regoseis_mission)
+target_link_libraries(regoseis PRIVATE CLI11::CLI11 regoseis_common regoseis_validation regoseis_mission)

@@ -1,5 +1,135 @@
+// `regoseis collide` and `regoseis chain`: named validation scenes whose answers
+// are known in closed form, printed beside the analytic values.
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
 #include "cli/commands.hpp"
+#include "common/json.hpp"
+#include "common/provenance.hpp"
+#include "dem_core/material.hpp"
+#include "validation/chain.hpp"
+#include "validation/collisions.hpp"
 
 namespace regoseis::cli {
-void add_validation_commands(CLI::App&) {}
+
+namespace {
+
+struct CollideOptions {
+  std::vector<double> speeds{0.01, 0.5, 5.0};
+  std::vector<double> restitutions{0.1, 0.5, 0.9, 1.0};
+  double diameter = 0.025;
+  std::string format = "text";
+};
+
+void run_collide(const CollideOptions& o) {
+  const dem::Material m = dem::basalt();
+  json::Value doc = json::Value::object();
+  doc["provenance"] = version_line();
+  doc["scene"] = "two basalt grains head-on, and one on the bottom wall (SPEC material)";
+  doc["diameter_m"] = o.diameter;
+  json::Value rows = json::Value::array();
+  if (o.format == "text") {
+    std::printf("%s\nHead-on Hertz collisions of %.4g m basalt grains (rho 3200, E 7.8e10, nu 0.25)\n",
+                version_line().c_str(), o.diameter);
+    std::printf("%-6s %8s %5s %11s %11s %11s %8s %9s %9s\n", "target", "v[m/s]", "e", "t_c[s]",
+                "analytic", "damped", "err", "e_meas", "err");
+  }
+  for (const char* target : {"grain", "wall"})
+    for (double e : o.restitutions)
+      for (double v : o.speeds) {
+        const auto r = std::string(target) == "grain" ? validation::binary_collision(m, o.diameter, v, e)
+                                                      : validation::wall_collision(m, o.diameter, v, e);
+        const double t_ref = e == 1.0 ? r.analytic_contact_time_s : r.damped_contact_time_s;
+        if (o.format == "text") {
+          std::printf("%-6s %8.3g %5.2f %11.5g %11.5g %11.5g %+7.3f%% %9.5f %+8.3f%%\n", target, v, e,
+                      r.contact_time_s, r.analytic_contact_time_s, r.damped_contact_time_s,
+                      100 * (r.contact_time_s / t_ref - 1), r.restitution, 100 * (r.restitution / e - 1));
+        }
+        json::Value row = json::Value::object();
+        row["target"] = target;
+        row["speed_m_s"] = v;
+        row["requested_restitution"] = e;
+        row["time_step_s"] = r.time_step_s;
+        row["contact_time_s"] = r.contact_time_s;
+        row["hertz_contact_time_s"] = r.analytic_contact_time_s;
+        row["damped_contact_time_s"] = r.damped_contact_time_s;
+        row["restitution"] = r.restitution;
+        row["max_overlap_m"] = r.max_overlap_m;
+        row["hertz_max_overlap_m"] = r.analytic_max_overlap_m;
+        rows.push_back(row);
+      }
+  doc["collisions"] = rows;
+  if (o.format == "json") {
+    std::cout << doc.dump() << '\n';
+  } else {
+    std::printf("t_c: measured from the zero crossings of the overlap; 'analytic' is Hertz's elastic\n"
+                "t_c = 2.87 (m*^2/(R* E*^2 v))^(1/5), 'damped' the Tsuji ODE's duration; err vs the\n"
+                "elastic value for e = 1 and vs the damped value otherwise.\n");
+  }
+}
+
+void run_chain(int grains, const std::string& format) {
+  const dem::Material m = dem::basalt();
+  json::Value doc = json::Value::object();
+  doc["provenance"] = version_line();
+  json::Value sol = json::Value::array();
+  if (format == "text")
+    std::printf("%s\nSolitary wave in a chain of %d touching 2.5 cm basalt grains (Nesterenko)\n"
+                "%10s %10s %12s %12s %8s\n",
+                version_line().c_str(), grains, "striker", "v_m[m/s]", "V_s[m/s]", "theory", "ratio");
+  for (double v : {0.1, 0.5, 2.0}) {
+    const auto w = validation::solitary_wave(m, 0.025, grains, v);
+    if (format == "text")
+      std::printf("%10.3g %10.4g %12.5g %12.5g %8.4f\n", v, w.peak_grain_speed_m_s, w.wave_speed_m_s,
+                  w.nesterenko_speed_m_s, w.wave_speed_m_s / w.nesterenko_speed_m_s);
+    json::Value row = json::Value::object();
+    row["striker_speed_m_s"] = v;
+    row["peak_grain_speed_m_s"] = w.peak_grain_speed_m_s;
+    row["wave_speed_m_s"] = w.wave_speed_m_s;
+    row["nesterenko_speed_m_s"] = w.nesterenko_speed_m_s;
+    sol.push_back(row);
+  }
+  doc["solitary_wave"] = sol;
+  json::Value pre = json::Value::array();
+  if (format == "text")
+    std::printf("Precompressed chain: long-wave speed c_0 = d sqrt(3/2 k_n xi0^(1/2) / m)\n%10s %12s %12s %8s\n",
+                "xi0[m]", "c[m/s]", "c_0[m/s]", "ratio");
+  for (double xi0 : {1e-7, 1e-6, 1e-5}) {
+    const auto w = validation::precompressed_chain(m, 0.025, grains, xi0);
+    if (format == "text")
+      std::printf("%10.3g %12.5g %12.5g %8.4f\n", xi0, w.wave_speed_m_s, w.long_wave_speed_m_s,
+                  w.wave_speed_m_s / w.long_wave_speed_m_s);
+    json::Value row = json::Value::object();
+    row["static_overlap_m"] = xi0;
+    row["wave_speed_m_s"] = w.wave_speed_m_s;
+    row["long_wave_speed_m_s"] = w.long_wave_speed_m_s;
+    pre.push_back(row);
+  }
+  doc["precompressed_chain"] = pre;
+  if (format == "json") std::cout << doc.dump() << '\n';
+}
+
+}  // namespace
+
+void add_validation_commands(CLI::App& app) {
+  auto opts = std::make_shared<CollideOptions>();
+  CLI::App* collide = app.add_subcommand(
+      "collide", "Head-on Hertz collisions (grain-grain, grain-wall) against the analytic contact time and restitution");
+  collide->add_option("--speed-m-s", opts->speeds, "Impact speeds [m/s]")->check(CLI::PositiveNumber);
+  collide->add_option("--restitution", opts->restitutions, "Coefficients of restitution in (0, 1]")
+      ->check(CLI::Range(1e-6, 1.0));
+  collide->add_option("--diameter-m", opts->diameter, "Grain diameter [m]")->check(CLI::PositiveNumber);
+  collide->add_option("--format", opts->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  collide->callback([opts] { run_collide(*opts); });
+
+  auto grains = std::make_shared<int>(80);
+  auto format = std::make_shared<std::string>("text");
+  CLI::App* chain = app.add_subcommand("chain", "Solitary and long waves in 1D Hertz chains against theory");
+  chain->add_option("--grains", *grains, "Grains in the chain")->check(CLI::Range(40, 100000));
+  chain->add_option("--format", *format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  chain->callback([grains, format] { run_chain(*grains, *format); });
+}
+
 }  // namespace regoseis::cli

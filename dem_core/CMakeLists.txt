@@ -1,1 +1,8 @@
-add_library(regoseis_dem INTERFACE)
+# dem_core: the soft-sphere DEM. Knows no files, fits or missions; OpenMP inside.
+add_library(regoseis_dem STATIC
+  material.cpp contact_model.cpp box.cpp particles.cpp packing.cpp
+  laws/restitution_damping.cpp
+  neighbor_list.cpp contact_history.cpp contact_kernel.cpp
+  timestep.cpp simulation.cpp
+  probes/slice_energy.cpp probes/stress.cpp probes/energy.cpp probes/packing.cpp)
+target_link_libraries(regoseis_dem PUBLIC regoseis_common Eigen3::Eigen OpenMP::OpenMP_CXX)

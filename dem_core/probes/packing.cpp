@@ -1,0 +1,58 @@
+#include "dem_core/probes/packing.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+namespace regoseis::dem {
+
+PackingState PackingProbe::sample(const Simulation& sim) {
+  PackingState s;
+  const ParticleStore& p = sim.particles();
+  const NeighborList& nl = sim.neighbors();
+  const ContactForces& f = sim.forces();
+  const Domain& d = sim.domain();
+  std::vector<int> contacts(p.size(), 0);
+  std::size_t pair_contacts = 0;
+  for (std::size_t i = 0; i + 1 < nl.offsets.size(); ++i)
+    for (std::int32_t q = nl.offsets[i]; q < nl.offsets[i + 1]; ++q)
+      if (f.overlap[q] > 0) {
+        ++pair_contacts;
+        ++contacts[i];
+        ++contacts[nl.partner[q]];
+        s.max_overlap_ratio =
+            std::max(s.max_overlap_ratio, f.overlap[q] / std::min(p.radius[i], p.radius[nl.partner[q]]));
+      }
+  for (int w = 0; w < 2; ++w) {
+    const auto& cand = w == kBottom ? nl.bottom_candidates : nl.top_candidates;
+    const WallForces& wf = f.walls[w];
+    for (std::size_t c = 0; c < wf.overlap.size() && c < cand.size(); ++c)
+      if (wf.overlap[c] > 0) {
+        ++contacts[cand[c]];
+        s.max_overlap_ratio = std::max(s.max_overlap_ratio, wf.overlap[c] / p.radius[cand[c]]);
+        if (w == kBottom) s.bottom_force_n += wf.fz[c];
+        else s.top_force_n -= wf.fz[c];
+      }
+  }
+  const double n = static_cast<double>(p.size());
+  s.coordination = 2.0 * static_cast<double>(pair_contacts) / n;
+  std::size_t rattlers = 0, nonrattler_contacts = 0;
+  for (int c : contacts) {
+    if (c < 2) ++rattlers;
+    else nonrattler_contacts += static_cast<std::size_t>(c);
+  }
+  s.rattler_fraction = static_cast<double>(rattlers) / n;
+  // Wall contacts count once per grain; the mean is over load-bearing grains.
+  s.coordination_nonrattler =
+      rattlers < p.size() ? static_cast<double>(nonrattler_contacts) / static_cast<double>(p.size() - rattlers) : 0.0;
+  double top = sim.top_wall().z, volume = 0;
+  if (!d.has_top()) {
+    top = d.bottom_z;
+    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.z[i] + p.radius[i]);
+  }
+  for (double r : p.radius) volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  s.height_m = top - d.bottom_z;
+  s.packing_fraction = volume / (d.area() * s.height_m);
+  return s;
+}
+
+}  // namespace regoseis::dem

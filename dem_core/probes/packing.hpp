@@ -1,0 +1,25 @@
+// PackingProbe: the state of the granular network -- coordination number,
+// packing fraction, wall forces -- the checks that a column is jammed and at
+// its set pressure before it is kicked.
+#pragma once
+
+#include "dem_core/simulation.hpp"
+
+namespace regoseis::dem {
+
+struct PackingState {
+  double coordination = 0;          // mean grain-grain contacts per grain, 2 C / N [-]
+  double coordination_nonrattler = 0;  // the same over grains with >= 2 contacts (walls included) [-]
+  double rattler_fraction = 0;      // grains with fewer than 2 contacts [-]
+  double packing_fraction = 0;      // grain volume / (cell area x height between walls) [-]
+  double bottom_force_n = 0;        // upward force of the bottom wall on the grains [N]
+  double top_force_n = 0;           // force of the grains on the top wall, upward [N]
+  double height_m = 0;              // top wall (or highest grain top) minus bottom [m]
+  double max_overlap_ratio = 0;     // largest xi / min(R_i, R_j) [-]
+};
+
+struct PackingProbe {
+  static PackingState sample(const Simulation& sim);
+};
+
+}  // namespace regoseis::dem

@@ -1,0 +1,347 @@
+#include "dem_core/parallel.hpp"
+#include "dem_core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "common/errors.hpp"
+#include "dem_core/force_loop.hpp"
+
+namespace regoseis::dem {
+
+void SimulationSettings::validate() const {
+  contact.validate();
+  domain.validate();
+  if (!(std::isfinite(neighbors.skin_m) && neighbors.skin_m > 0))
+    throw ConfigError("neighbors.skin_m", "a Verlet skin > 0 [m]", format_value(neighbors.skin_m));
+  if (!(std::isfinite(gravity.x) && std::isfinite(gravity.y) && std::isfinite(gravity.z)))
+    throw ConfigError("gravity_m_s2", "a finite gravity [m/s^2]", "a non-finite component");
+  if (!(std::isfinite(background_damping) && background_damping >= 0))
+    throw ConfigError("background_damping_per_s", "a drag rate >= 0 [1/s]", format_value(background_damping));
+  if (!(std::isfinite(time_step_s) && time_step_s > 0))
+    throw ConfigError("time_step_s", "a time step > 0 [s]", format_value(time_step_s));
+  if (!(std::isfinite(overlap_limit) && overlap_limit > 0 && overlap_limit < 1))
+    throw ConfigError("overlap_limit", "a fraction of a radius in (0, 1) [-]", format_value(overlap_limit));
+}
+
+namespace {
+void validate_grains(const ParticleStore& p) {
+  if (p.size() == 0) throw ConfigError("grains", "at least one grain", "none");
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!(std::isfinite(p.radius[i]) && p.radius[i] > 0))
+      throw ConfigError("grains.radius_m", "a radius > 0 [m] for every grain",
+                        format_value(p.radius[i]) + " for grain id " + std::to_string(p.id[i]));
+    if (!(std::isfinite(p.mass[i]) && p.mass[i] > 0))
+      throw ConfigError("grains.mass_kg", "a mass > 0 [kg] for every grain",
+                        format_value(p.mass[i]) + " for grain id " + std::to_string(p.id[i]));
+    const double v[] = {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i]};
+    for (double c : v)
+      if (!std::isfinite(c))
+        throw ConfigError("grains", "finite positions and velocities",
+                          "a non-finite value for grain id " + std::to_string(p.id[i]));
+  }
+}
+}  // namespace
+
+Simulation::Simulation(SimulationSettings settings, ParticleStore grains) : s_(std::move(settings)) {
+  s_.validate();
+  validate_grains(grains);
+  st_.particles = std::move(grains);
+  st_.top = s_.domain.top;
+  domain_ = s_.domain;
+  kernel_ = select_kernel(s_.contact);
+  r_min_ = *std::min_element(st_.particles.radius.begin(), st_.particles.radius.end());
+  const std::size_t n = st_.particles.size();
+  st_.ledger.normal_damping_work.assign(n, 0.0);
+  st_.ledger.tangential_work.assign(n, 0.0);
+  st_.ledger.background_work.assign(n, 0.0);
+  rebuild();
+  predict_current_velocities();
+  evaluate_forces(0.0);
+}
+
+Simulation::Simulation(SimulationSettings settings, SimulationState state)
+    : s_(std::move(settings)), st_(std::move(state)) {
+  s_.validate();
+  domain_ = s_.domain;
+  domain_.top = st_.top;
+  kernel_ = select_kernel(s_.contact);
+  r_min_ = *std::min_element(st_.particles.radius.begin(), st_.particles.radius.end());
+}
+
+std::string Simulation::kernel_name() const { return dem::kernel_name(kernel_); }
+
+void Simulation::resize_memory() {
+  const bool friction = s_.contact.frictional(), ledger = s_.contact.energy_ledger;
+  const std::size_t n = st_.particles.size();
+  for (auto& w : st_.history.walls) {
+    // Keep what exists (a model change keeps persisting contacts' springs).
+    auto fit = [](std::vector<double>& a, std::size_t size) { a.resize(size, 0.0); };
+    fit(w.sx, friction ? n : 0);
+    fit(w.sy, friction ? n : 0);
+    fit(w.sz, friction ? n : 0);
+    fit(w.prev_fd, ledger ? n : 0);
+    fit(w.prev_ftx, friction && ledger ? n : 0);
+    fit(w.prev_fty, friction && ledger ? n : 0);
+    fit(w.prev_ftz, friction && ledger ? n : 0);
+  }
+  ContactMemory& m = st_.history.pairs;
+  const std::size_t np = st_.neighbors.pairs();
+  auto fit = [](std::vector<double>& a, std::size_t size) { a.resize(size, 0.0); };
+  fit(m.sx, friction ? np : 0);
+  fit(m.sy, friction ? np : 0);
+  fit(m.sz, friction ? np : 0);
+  fit(m.prev_fd, ledger ? np : 0);
+  fit(m.prev_ftx, friction && ledger ? np : 0);
+  fit(m.prev_fty, friction && ledger ? np : 0);
+  fit(m.prev_ftz, friction && ledger ? np : 0);
+}
+
+void Simulation::rebuild() {
+  check_grains();
+  ParticleStore& p = st_.particles;
+  const std::vector<std::int64_t> old_ids = p.id;
+  const std::vector<std::int32_t> order = sort_by_cell(p, domain_, s_.neighbors);
+  st_.history.permute_grains(order);
+  for (auto* a : {&st_.ledger.normal_damping_work, &st_.ledger.tangential_work, &st_.ledger.background_work}) {
+    if (a->size() != order.size()) continue;
+    const auto copy = *a;
+    for (std::size_t k = 0; k < order.size(); ++k) (*a)[k] = copy[order[k]];
+  }
+  NeighborList old_list = std::move(st_.neighbors);
+  ContactMemory old_memory = std::move(st_.history.pairs);
+  st_.neighbors = NeighborList{};
+  st_.neighbors.builds = old_list.builds;
+  build_pairs(p, domain_, s_.neighbors, st_.neighbors);
+  fill_pair_constants(p, s_.contact, st_.neighbors);
+  transfer_pair_memory(old_ids, old_list, old_memory, p, st_.neighbors, st_.history.pairs,
+                       s_.contact.frictional(), s_.contact.energy_ledger);
+  resize_memory();
+}
+
+void Simulation::predict_current_velocities() {
+  ParticleStore& p = st_.particles;
+  p.ux = p.vx;
+  p.uy = p.vy;
+  p.uz = p.vz;
+  st_.top.v_predicted = st_.top.v;
+}
+
+double Simulation::evaluate_forces(double dt) {
+  ForceInputs in{dt, s_.gravity, s_.background_damping};
+  domain_.top = st_.top;
+  const ForceSummary sum = std::visit(
+      [&](const auto& k) {
+        return compute_forces(k, st_.particles, st_.neighbors, st_.history, st_.forces, st_.ledger, domain_, in);
+      },
+      kernel_);
+  st_.top.grain_force_n = domain_.top.grain_force_n;
+  return sum.max_overlap;
+}
+
+void Simulation::step() {
+  const double dt = s_.time_step_s;
+  ParticleStore& p = st_.particles;
+  const auto n = static_cast<std::int32_t>(p.size());
+  double* __restrict x = p.x.data();
+  double* __restrict y = p.y.data();
+  double* __restrict z = p.z.data();
+  double* __restrict vx = p.vx.data();
+  double* __restrict vy = p.vy.data();
+  double* __restrict vz = p.vz.data();
+  double* __restrict wx = p.wx.data();
+  double* __restrict wy = p.wy.data();
+  double* __restrict wz = p.wz.data();
+  double* __restrict ux = p.ux.data();
+  double* __restrict uy = p.uy.data();
+  double* __restrict uz = p.uz.data();
+  const double* __restrict fx = p.fx.data();
+  const double* __restrict fy = p.fy.data();
+  const double* __restrict fz = p.fz.data();
+  const double* __restrict tx = p.tx.data();
+  const double* __restrict ty = p.ty.data();
+  const double* __restrict tz = p.tz.data();
+  const double* __restrict im = p.inv_mass.data();
+  const double* __restrict ii = p.inv_inertia.data();
+  const double h = 0.5 * dt;
+
+  // Kick and drift.
+#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
+  for (std::int32_t i = 0; i < n; ++i) {
+    vx[i] += h * fx[i] * im[i];
+    vy[i] += h * fy[i] * im[i];
+    vz[i] += h * fz[i] * im[i];
+    wx[i] += h * tx[i] * ii[i];
+    wy[i] += h * ty[i] * ii[i];
+    wz[i] += h * tz[i] * ii[i];
+    x[i] += dt * vx[i];
+    y[i] += dt * vy[i];
+    z[i] += dt * vz[i];
+    ux[i] = vx[i] + h * fx[i] * im[i];
+    uy[i] = vy[i] + h * fy[i] * im[i];
+    uz[i] = vz[i] + h * fz[i] * im[i];
+  }
+  TopWall& top = st_.top;
+  const double g_before = top.grain_force_n;
+  if (top.mode == TopWallMode::piston) {
+    top.v += h * top.accel;
+    top.z += dt * top.v;
+    top.v_predicted = top.v + h * top.accel;
+  } else if (top.mode == TopWallMode::path) {
+    top.v = top.path.velocity(st_.time_s + h);
+    top.z = top.path.position(st_.time_s + dt);
+    top.v_predicted = top.v;
+  }
+  domain_.top = top;
+
+  if (rebuild_due(p, domain_, s_.neighbors, st_.neighbors)) rebuild();
+  const double max_overlap = evaluate_forces(dt);
+
+  // Kick.
+  if (top.mode == TopWallMode::piston) {
+    const Piston& pp = top.piston;
+    const double damping = pp.damping_n_s_m * top.v;
+    if (s_.contact.energy_ledger) st_.ledger.piston_damping_work -= damping * top.v * dt;
+    top.accel = (top.grain_force_n - pp.pressure_pa * domain_.area() - damping) / pp.mass_kg;
+    top.v += h * top.accel;
+  } else if (top.mode == TopWallMode::path && s_.contact.energy_ledger) {
+    // The wall pushes the grains with -G while moving at v: work -G v dt (trapezoid in G).
+    st_.ledger.external_work -= 0.5 * (g_before + top.grain_force_n) * top.v * dt;
+  }
+#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
+  for (std::int32_t i = 0; i < n; ++i) {
+    vx[i] += h * fx[i] * im[i];
+    vy[i] += h * fy[i] * im[i];
+    vz[i] += h * fz[i] * im[i];
+    wx[i] += h * tx[i] * ii[i];
+    wy[i] += h * ty[i] * ii[i];
+    wz[i] += h * tz[i] * ii[i];
+  }
+  st_.time_s += dt;
+  ++st_.step;
+  if (max_overlap > s_.overlap_limit * r_min_) check_overlaps(max_overlap);
+}
+
+void Simulation::run(std::int64_t steps) {
+  for (std::int64_t k = 0; k < steps; ++k) step();
+}
+
+void Simulation::check_overlaps(double max_overlap) const {
+  // The cheap test in the loop compares with the smallest radius; here each
+  // offending contact is checked against its own smaller radius.
+  const ParticleStore& p = st_.particles;
+  const NeighborList& nl = st_.neighbors;
+  std::vector<std::int64_t> ids;
+  double worst = 0;
+  for (std::size_t i = 0; i + 1 < nl.offsets.size(); ++i)
+    for (std::int32_t q = nl.offsets[i]; q < nl.offsets[i + 1]; ++q) {
+      const double ratio = st_.forces.overlap[q] / std::min(p.radius[i], p.radius[nl.partner[q]]);
+      if (ratio > s_.overlap_limit) {
+        if (ids.size() < 16) {
+          ids.push_back(p.id[i]);
+          ids.push_back(p.id[nl.partner[q]]);
+        }
+        worst = std::max(worst, ratio);
+      }
+    }
+  for (int w = 0; w < 2; ++w) {
+    const auto& cand = w == kBottom ? nl.bottom_candidates : nl.top_candidates;
+    const auto& ov = st_.forces.walls[w].overlap;
+    for (std::size_t c = 0; c < ov.size(); ++c) {
+      const double ratio = ov[c] / p.radius[cand[c]];
+      if (ratio > s_.overlap_limit) {
+        if (ids.size() < 16) ids.push_back(p.id[cand[c]]);
+        worst = std::max(worst, ratio);
+      }
+    }
+  }
+  if (ids.empty()) return;
+  (void)max_overlap;
+  std::ostringstream problem, advice;
+  problem << "overlap of " << format_value(100 * worst) << "% of a radius (limit "
+          << format_value(100 * s_.overlap_limit) << "%)";
+  advice << "Hertz's law holds for small overlaps only. Reduce the time step (now "
+         << format_value(s_.time_step_s) << " s) or raise the expected speed it is chosen from, "
+         << "or lower the kick speed or the pressure";
+  throw SimulationError(problem.str(), st_.step, ids, advice.str());
+}
+
+void Simulation::check_grains() const {
+  const ParticleStore& p = st_.particles;
+  std::vector<std::int64_t> nan_ids, below, above;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double v[] = {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i]};
+    bool finite = true;
+    for (double c : v) finite = finite && std::isfinite(c);
+    if (!finite) {
+      nan_ids.push_back(p.id[i]);
+      continue;
+    }
+    if (p.z[i] < domain_.bottom_z - p.radius[i]) below.push_back(p.id[i]);
+    if (domain_.has_top() && p.z[i] > st_.top.z + p.radius[i]) above.push_back(p.id[i]);
+  }
+  if (!nan_ids.empty())
+    throw SimulationError("positions or velocities are NaN or infinite", st_.step, nan_ids,
+                          "Usually the time step is too large for the contact stiffness; reduce it (now " +
+                              format_value(s_.time_step_s) + " s)");
+  if (!below.empty())
+    throw SimulationError("grains passed through the bottom wall", st_.step, below,
+                          "Reduce the time step or the kick speed; a grain must not cross the wall in one step");
+  if (!above.empty())
+    throw SimulationError("grains left the column upward past the top wall", st_.step, above,
+                          "The piston moved away faster than the grains followed, or grains were launched: "
+                          "check the piston mass and damping, and the kick");
+}
+
+void Simulation::set_background_damping(double rate) {
+  if (!(std::isfinite(rate) && rate >= 0))
+    throw ConfigError("background_damping_per_s", "a drag rate >= 0 [1/s]", format_value(rate));
+  s_.background_damping = rate;
+}
+
+void Simulation::set_time_step(double dt) {
+  if (!(std::isfinite(dt) && dt > 0)) throw ConfigError("time_step_s", "a time step > 0 [s]", format_value(dt));
+  s_.time_step_s = dt;
+}
+
+void Simulation::set_top_wall(const TopWall& top) {
+  Domain d = s_.domain;
+  d.top = top;
+  d.validate();
+  st_.top = top;
+  domain_.top = top;
+  s_.domain.top = top;
+  rebuild();  // wall candidates depend on the wall
+}
+
+void Simulation::set_contact_model(const ContactModel& model) {
+  const bool ledger_was_on = s_.contact.energy_ledger;
+  kernel_ = select_kernel(model);
+  s_.contact = model;
+  fill_pair_constants(st_.particles, s_.contact, st_.neighbors);
+  resize_memory();
+  const std::size_t n = st_.particles.size();
+  st_.ledger.normal_damping_work.resize(n, 0.0);
+  st_.ledger.tangential_work.resize(n, 0.0);
+  st_.ledger.background_work.resize(n, 0.0);
+  // A ledger switched on needs last step's dissipative forces for its first
+  // trapezoid: evaluate them now, without advancing the springs.
+  if (model.energy_ledger && !ledger_was_on) {
+    predict_current_velocities();
+    evaluate_forces(0.0);
+  }
+}
+
+void Simulation::add_velocity(const std::vector<std::int32_t>& grains, Vec3 dv) {
+  ParticleStore& p = st_.particles;
+  double added = 0;
+  for (std::int32_t i : grains) {
+    const Vec3 v0 = p.velocity(i), v1 = v0 + dv;
+    added += 0.5 * p.mass[i] * (norm2(v1) - norm2(v0));
+    p.set_velocity(i, v1);
+  }
+  st_.ledger.external_work += added;
+}
+
+}  // namespace regoseis::dem
