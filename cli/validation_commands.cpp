@@ -11,6 +11,11 @@
 #include "dem_core/material.hpp"
 #include "validation/chain.hpp"
 #include "validation/collisions.hpp"
+#include "validation/reference_column.hpp"
+
+#include <omp.h>
+
+#include <chrono>
 
 namespace regoseis::cli {
 
@@ -111,9 +116,62 @@ void run_chain(int grains, const std::string& format) {
   if (format == "json") std::cout << doc.dump() << '\n';
 }
 
+struct BenchOptions {
+  int threads = 0;  // 0: OpenMP's default
+  long steps = 4000;
+  std::string format = "text";
+};
+
+void run_bench(const BenchOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const int threads = omp_get_max_threads();
+  validation::ReferenceColumn c = validation::reference_column();
+  dem::Simulation sim(c.settings, c.grains);
+  dem::SliceEnergyProbe probe{c.slices};
+  const long sample_every = 25;  // 5e-5 s at 2e-6 s, the study's clock
+  sim.run(200);                  // warm the caches and the list
+  double checksum = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < o.steps; ++k) {
+    sim.step();
+    if (k % sample_every == 0) checksum += probe.sample(sim.particles()).front();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double grains = static_cast<double>(sim.particles().size());
+  const double rate = grains * static_cast<double>(o.steps) / wall;
+  if (o.format == "json") {
+    json::Value doc = json::Value::object();
+    doc["threads"] = threads;
+    doc["grains"] = static_cast<long>(sim.particles().size());
+    doc["steps"] = o.steps;
+    doc["time_step_s"] = c.settings.time_step_s;
+    doc["wall_time_s"] = wall;
+    doc["particle_steps_per_s"] = rate;
+    doc["pairs"] = static_cast<long>(sim.neighbors().pairs());
+    doc["neighbor_builds"] = static_cast<long>(sim.neighbors().builds);
+    doc["kernel"] = sim.kernel_name();
+    doc["scene"] = "HCP column 9x10x40 of 2.5 cm basalt, ~300 Pa, Mindlin friction, top layer kicked at 0.5 m/s";
+    doc["provenance"] = version_line();
+    std::cout << doc.dump() << '\n';
+  } else {
+    std::printf("%s\nreference column: %zu grains, %zu pairs, kernel %s, dt %.3g s\n", version_line().c_str(),
+                sim.particles().size(), sim.neighbors().pairs(), sim.kernel_name().c_str(), c.settings.time_step_s);
+    std::printf("%d thread(s): %ld steps in %.3f s = %.3g particle-steps/s (%ld neighbour builds)\n", threads,
+                o.steps, wall, rate, static_cast<long>(sim.neighbors().builds));
+  }
+  (void)checksum;
+}
+
 }  // namespace
 
 void add_validation_commands(CLI::App& app) {
+  auto bench = std::make_shared<BenchOptions>();
+  CLI::App* b = app.add_subcommand("bench", "Throughput on the reference HCP column (3600 grains, friction, kick)");
+  b->add_option("--threads", bench->threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
+  b->add_option("--steps", bench->steps, "Steps to time")->check(CLI::Range(10L, 100000000L));
+  b->add_option("--format", bench->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  b->callback([bench] { run_bench(*bench); });
+
   auto opts = std::make_shared<CollideOptions>();
   CLI::App* collide = app.add_subcommand(
       "collide", "Head-on Hertz collisions (grain-grain, grain-wall) against the analytic contact time and restitution");

@@ -32,7 +32,7 @@ struct TopWall {
   TopWallMode mode = TopWallMode::none;
   double z = 0;      // height of the wall's face [m]
   double v = 0;      // vertical velocity [m/s] (half-step value inside a step)
-  double v_predicted = 0;  // velocity at the force evaluation, for the dashpots (particles.hpp: ux)
+  double v_predicted = 0;  // velocity at the force evaluation, for the dashpots (force_loop.hpp: GrainKinematics)
   double accel = 0;  // last acceleration [m/s^2] (piston)
   double grain_force_n = 0;  // upward force the grains exert on it, last step [N]
   WallPath path;

@@ -10,13 +10,17 @@ namespace regoseis::dem {
 
 struct WallForces {  // aligned with NeighborList::{bottom,top}_candidates
   std::vector<double> fx, fy, fz;  // force of the wall on the grain [N]
+  std::vector<double> tx, ty, tz;  // torque on the grain [N m]
   std::vector<double> overlap;     // xi [m], 0 when apart
+  std::vector<double> damping_work, tangential_work;  // this step's work [J] (ledger runs)
 };
 
 struct ContactForces {
-  std::vector<double> fx, fy, fz;  // force on partner j of pair q [N]; i gets minus this
-  std::vector<double> tx, ty, tz;  // torque on j [N m]
-  std::vector<double> overlap;     // xi [m], 0 when apart
+  std::vector<double> fx, fy, fz;     // force on partner j of pair q [N]; row grain i gets minus this
+  std::vector<double> tix, tiy, tiz;  // torque on i [N m] (frictional runs)
+  std::vector<double> tjx, tjy, tjz;  // torque on j [N m] (frictional runs)
+  std::vector<double> overlap;        // xi [m], 0 when apart
+  std::vector<double> damping_work, tangential_work;  // this step's work per pair [J] (ledger runs)
   std::array<WallForces, 2> walls;
 };
 

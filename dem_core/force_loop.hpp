@@ -19,10 +19,57 @@
 
 namespace regoseis::dem {
 
+/// The per-grain quantities the pair loop reads for a partner, packed so that a
+/// partner costs two or three cache lines instead of a dozen scattered ones.
+/// The canonical state stays in ParticleStore's arrays; this hot copy is
+/// refreshed at each evaluation.
+///
+/// Velocities are predicted to the time of the evaluation, u = v(n+1/2) +
+/// (dt/2) F(n)/m (likewise the spin): the dashpots and the tangential spring
+/// act on the relative velocity *now*. With the half-step velocity they lag by
+/// dt/2, which over-damps (e = 0.1 came out 4-6% low at dt = t_c/50). The
+/// spring then integrates u dt instead of the displacement v(n+1/2) dt; the
+/// two differ by (dt/2) dv over a contact's life, a bounded offset, not a
+/// drift. The energy ledger uses the half-step values, which are the motion.
+struct alignas(64) GrainKinematics {
+  double x, y, z, radius;
+  double ux, uy, uz, pad0;   // predicted velocity [m/s]
+  double uwx, uwy, uwz, pad1;  // predicted spin [rad/s]
+  double vx, vy, vz, pad2;   // half-step velocity (ledger)
+  double wx, wy, wz, pad3;   // half-step spin (ledger)
+};
+
+/// Scratch memory of the force loop, kept between steps to avoid allocation.
+struct ForceWorkspace {
+  std::vector<GrainKinematics> kin;
+  bool packed = false;  // kin holds the current state (the integrator packs while it drifts)
+};
+
+/// The hot copy of grain i for a step of dt: F and torque still hold the
+/// previous evaluation, the predictor's slope.
+inline GrainKinematics kinematics_of(const ParticleStore& p, std::size_t i, double dt) {
+  const double a = 0.5 * dt * p.inv_mass[i], b = 0.5 * dt * p.inv_inertia[i];
+  return GrainKinematics{p.x[i], p.y[i], p.z[i], p.radius[i],
+                         p.vx[i] + a * p.fx[i], p.vy[i] + a * p.fy[i], p.vz[i] + a * p.fz[i], 0.0,
+                         p.wx[i] + b * p.tx[i], p.wy[i] + b * p.ty[i], p.wz[i] + b * p.tz[i], 0.0,
+                         p.vx[i], p.vy[i], p.vz[i], 0.0,
+                         p.wx[i], p.wy[i], p.wz[i], 0.0};
+}
+
+inline void pack_kinematics(const ParticleStore& p, double dt, ForceWorkspace& ws) {
+  const auto n = static_cast<std::int32_t>(p.size());
+  ws.kin.resize(p.size());
+  GrainKinematics* __restrict kin = ws.kin.data();
+#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
+  for (std::int32_t i = 0; i < n; ++i) kin[i] = kinematics_of(p, i, dt);
+  ws.packed = true;
+}
+
 struct ForceInputs {
   double dt = 0;                   // step [s]; springs advance by v_t dt
   Vec3 gravity;                    // [m/s^2]
   double background_damping = 0;   // drag rate c [1/s]: F -= c m v (relaxation only)
+  double kick = 0;                 // closing half kick to apply with the new forces [s]; dt/2 in a step
 };
 
 /// Outcome a caller checks: the largest overlap seen [m].
@@ -36,22 +83,23 @@ namespace detail {
 /// R* = R_i, m* = m_i). `dir` = +1 for the bottom wall (normal +z, pointing
 /// into the grains), -1 for the top wall.
 template <class K>
-double wall_contacts(const K& k, ParticleStore& p, const std::vector<std::int32_t>& cand,
-                     ContactMemory& mem, WallForces& out, EnergyLedger& ledger, double wall_z,
-                     double wall_v, double wall_u, double dir, double dt) {
+double wall_contacts(const K& k, const ParticleStore& p, const GrainKinematics* kin,
+                     const std::vector<std::int32_t>& cand, ContactMemory& mem, WallForces& out,
+                     double wall_z, double wall_v, double wall_u, double dir, double dt) {
   const auto nc = static_cast<std::int32_t>(cand.size());
-  out.fx.resize(cand.size());
-  out.fy.resize(cand.size());
-  out.fz.resize(cand.size());
-  out.overlap.resize(cand.size());
+  for (auto* v : {&out.fx, &out.fy, &out.fz, &out.tx, &out.ty, &out.tz, &out.overlap}) v->assign(cand.size(), 0.0);
+  if constexpr (K::kLedger) {
+    out.damping_work.assign(cand.size(), 0.0);
+    out.tangential_work.assign(cand.size(), 0.0);
+  }
   double max_xi = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_xi) if (nc >= kMinParallelItems)
+#pragma omp parallel for schedule(static) reduction(max : max_xi) if (nc >= kMinParallelWallItems)
   for (std::int32_t c = 0; c < nc; ++c) {
     const std::int32_t i = cand[c];
     const double ri = p.radius[i];
-    const double xi = ri - dir * (p.z[i] - wall_z);
+    const GrainKinematics& g = kin[i];
+    const double xi = ri - dir * (g.z - wall_z);
     if (!(xi > 0)) {
-      out.fx[c] = out.fy[c] = out.fz[c] = out.overlap[c] = 0;
       if constexpr (K::kFriction) mem.sx[i] = mem.sy[i] = mem.sz[i] = 0;
       if constexpr (K::kLedger) {
         mem.prev_fd[i] = 0;
@@ -63,24 +111,23 @@ double wall_contacts(const K& k, ParticleStore& p, const std::vector<std::int32_
     const Vec3 nrm{0, 0, dir};
     const double sq = std::sqrt(xi);
     const double kn = HertzNormal::stiffness(k.e_star, ri);
-    const Vec3 vrel{p.vx[i], p.vy[i], p.vz[i] - wall_v};
-    const double vn = dot(vrel, nrm);                 // half-step: the actual motion
-    const double un = dir * (p.uz[i] - wall_u);       // predicted: for the dashpot
+    // Predicted velocities drive the forces; half-step ones measure the work
+    // (see GrainKinematics).
+    const Vec3 urel{g.ux, g.uy, g.uz - wall_u};
     const double fe = HertzNormal::force(kn, xi, sq);
     const double gamma = k.damping.coefficient(std::sqrt(p.mass[i] * kn), sq);
-    const double fn = std::max(0.0, fe - gamma * un);  // the dashpot never pulls
+    const double fn = std::max(0.0, fe - gamma * dot(urel, nrm));  // the dashpot never pulls
     Vec3 f = fn * nrm;
-    double w_damp = 0, w_tan = 0;
+    [[maybe_unused]] const Vec3 vrel{g.vx, g.vy, g.vz - wall_v};
     if constexpr (K::kLedger) {
       const double fd = fn - fe;
-      w_damp = 0.5 * dt * (fd + mem.prev_fd[i]) * vn;
+      out.damping_work[c] = 0.5 * dt * (fd + mem.prev_fd[i]) * dot(vrel, nrm);
       mem.prev_fd[i] = fd;
     }
     if constexpr (K::kFriction) {
       const double ai = ri - 0.5 * xi;
-      const Vec3 wi{p.wx[i], p.wy[i], p.wz[i]};
-      const Vec3 vc = vrel - cross(ai * wi, nrm);
-      const Vec3 vt = vc - dot(vc, nrm) * nrm;
+      const Vec3 uc = urel - cross(ai * Vec3{g.uwx, g.uwy, g.uwz}, nrm);
+      const Vec3 vt = uc - dot(uc, nrm) * nrm;
       Vec3 s{mem.sx[i], mem.sy[i], mem.sz[i]};
       const double kt = k.tangential.stiffness(kn, sq);
       const Vec3 ft = advance_tangential_spring(k.tangential, s, nrm, vt, kt,
@@ -90,28 +137,22 @@ double wall_contacts(const K& k, ParticleStore& p, const std::vector<std::int32_
       mem.sz[i] = s.z;
       f += ft;
       const Vec3 torque = -ai * cross(nrm, ft);
-      p.tx[i] += torque.x;
-      p.ty[i] += torque.y;
-      p.tz[i] += torque.z;
+      out.tx[c] = torque.x;
+      out.ty[c] = torque.y;
+      out.tz[c] = torque.z;
       if constexpr (K::kLedger) {
+        const Vec3 vc = vrel - cross(ai * Vec3{g.wx, g.wy, g.wz}, nrm);
         const Vec3 prev{mem.prev_ftx[i], mem.prev_fty[i], mem.prev_ftz[i]};
-        w_tan = 0.5 * dt * dot(ft + prev, vc);
+        out.tangential_work[c] = 0.5 * dt * dot(ft + prev, vc);
         mem.prev_ftx[i] = ft.x;
         mem.prev_fty[i] = ft.y;
         mem.prev_ftz[i] = ft.z;
       }
     }
-    p.fx[i] += f.x;
-    p.fy[i] += f.y;
-    p.fz[i] += f.z;
     out.fx[c] = f.x;
     out.fy[c] = f.y;
     out.fz[c] = f.z;
     out.overlap[c] = xi;
-    if constexpr (K::kLedger) {
-      ledger.normal_damping_work[i] += w_damp;
-      ledger.tangential_work[i] += w_tan;
-    }
   }
   return max_xi;
 }
@@ -124,194 +165,260 @@ double wall_contacts(const K& k, ParticleStore& p, const std::vector<std::int32_
 /// `p`; memory arrays are sized for `nl` and `p`.
 template <class K>
 ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl, ContactHistory& h,
-                            ContactForces& out, EnergyLedger& ledger, Domain& d, const ForceInputs& in) {
+                            ContactForces& out, EnergyLedger& ledger, Domain& d, const ForceInputs& in,
+                            ForceWorkspace& ws) {
   const auto n = static_cast<std::int32_t>(p.size());
+  if (!ws.packed) pack_kinematics(p, in.dt, ws);
+  ws.packed = false;  // a new step's motion invalidates it
+  const GrainKinematics* __restrict kin = ws.kin.data();
   const std::size_t np = nl.pairs();
   out.fx.resize(np);
   out.fy.resize(np);
   out.fz.resize(np);
   out.overlap.resize(np);
   if constexpr (K::kFriction) {
-    out.tx.resize(np);
-    out.ty.resize(np);
-    out.tz.resize(np);
+    for (auto* v : {&out.tix, &out.tiy, &out.tiz, &out.tjx, &out.tjy, &out.tjz}) v->resize(np);
+  }
+  if constexpr (K::kLedger) {
+    out.damping_work.resize(np);
+    out.tangential_work.resize(np);
   }
 
-  const double* __restrict x = p.x.data();
-  const double* __restrict y = p.y.data();
-  const double* __restrict z = p.z.data();
-  const double* __restrict vx = p.vx.data();
-  const double* __restrict vy = p.vy.data();
-  const double* __restrict vz = p.vz.data();
-  const double* __restrict wx = p.wx.data();
-  const double* __restrict wy = p.wy.data();
-  const double* __restrict wz = p.wz.data();
-  const double* __restrict ux = p.ux.data();
-  const double* __restrict uy = p.uy.data();
-  const double* __restrict uz = p.uz.data();
-  const double* __restrict rad = p.radius.data();
+  const std::int32_t* __restrict row = nl.row.data();
+  const std::int32_t* __restrict partner = nl.partner.data();
+  const std::int8_t* __restrict shx = nl.shift_x.data();
+  const std::int8_t* __restrict shy = nl.shift_y.data();
+  const double* __restrict k_n = nl.k_n.data();
+  const double* __restrict damp_base = nl.damp_base.data();
+  [[maybe_unused]] const double* __restrict coh_f = nl.coh_plateau.data();
+  [[maybe_unused]] const double* __restrict coh_iw = nl.coh_inv_width.data();
+  double* __restrict ofx = out.fx.data();
+  double* __restrict ofy = out.fy.data();
+  double* __restrict ofz = out.fz.data();
+  double* __restrict ovl = out.overlap.data();
+  [[maybe_unused]] double* __restrict otix = out.tix.data();
+  [[maybe_unused]] double* __restrict otiy = out.tiy.data();
+  [[maybe_unused]] double* __restrict otiz = out.tiz.data();
+  [[maybe_unused]] double* __restrict otjx = out.tjx.data();
+  [[maybe_unused]] double* __restrict otjy = out.tjy.data();
+  [[maybe_unused]] double* __restrict otjz = out.tjz.data();
+  [[maybe_unused]] double* __restrict owd = out.damping_work.data();
+  [[maybe_unused]] double* __restrict owt = out.tangential_work.data();
+  [[maybe_unused]] double* __restrict hsx = h.pairs.sx.data();
+  [[maybe_unused]] double* __restrict hsy = h.pairs.sy.data();
+  [[maybe_unused]] double* __restrict hsz = h.pairs.sz.data();
+  [[maybe_unused]] double* __restrict hfd = h.pairs.prev_fd.data();
+  [[maybe_unused]] double* __restrict hftx = h.pairs.prev_ftx.data();
+  [[maybe_unused]] double* __restrict hfty = h.pairs.prev_fty.data();
+  [[maybe_unused]] double* __restrict hftz = h.pairs.prev_ftz.data();
+  const double lx = d.lx, ly = d.ly, dt = in.dt;
+  const double alpha = k.damping.alpha;
+  [[maybe_unused]] const double mu = [&] {
+    if constexpr (K::kFriction) return k.tangential.mu;
+    return 0.0;
+  }();
+  [[maybe_unused]] const double t_damp = [&] {
+    if constexpr (K::kFriction) return k.tangential.damping_ratio;
+    return 0.0;
+  }();
+  const auto npairs = static_cast<std::int32_t>(np);
+  double max_xi = 0;
+
+  // (1) Pairs: one independent evaluation per pair, written without branches
+  // (apart, sliding and the clamp are selections) so that the compiler runs
+  // eight pairs per instruction on AVX-512. A pair apart produces zero force
+  // and clears its memory: a new contact starts a new spring.
+#pragma omp parallel for simd schedule(static) reduction(max : max_xi) if (npairs >= kMinParallelItems)
+  for (std::int32_t q = 0; q < npairs; ++q) {
+    const GrainKinematics& gi = kin[row[q]];
+    const GrainKinematics& gj = kin[partner[q]];
+    // Image first, then the difference: near the seam both terms are small,
+    // so wrapping a grain (x -> x - L, exact) leaves dx bit-identical.
+    const double dx = gi.x - (gj.x + shx[q] * lx);
+    const double dy = gi.y - (gj.y + shy[q] * ly);
+    const double dz = gi.z - gj.z;
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double rsum = gi.radius + gj.radius;
+    const bool touching = r2 < rsum * rsum;
+    const double r = std::sqrt(r2);
+    const double inv_r = 1.0 / r;
+    const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;  // unit normal from j to i
+    const double xi = touching ? rsum - r : 0.0;
+    const double sq = std::sqrt(xi);
+    max_xi = std::max(max_xi, xi);
+    // The dashpot acts on the relative speed now, predicted to second order.
+    const double un = (gi.ux - gj.ux) * nx + (gi.uy - gj.uy) * ny + (gi.uz - gj.uz) * nz;
+    const double fe = HertzNormal::force(k_n[q], xi, sq);
+    const double gamma = alpha * damp_base[q] * std::sqrt(sq);  // TsujiDamping::coefficient
+    const double fn = std::max(0.0, fe - gamma * un);         // clamp: the dashpot never pulls
+    double fnet = fn;
+    if constexpr (K::kCohesion) fnet -= K::Cohesion::force(coh_f[q], coh_iw[q], xi);
+    double fx_ = fnet * nx, fy_ = fnet * ny, fz_ = fnet * nz;
+    if constexpr (K::kLedger) {
+      // Trapezoidal work over the last step: the displacement was dt v(n-1/2)
+      // (half-step velocities) and the force went linearly from its previous
+      // value to this one.
+      const double fd = fn - fe;
+      owd[q] = 0.5 * dt * (fd + hfd[q]) * ((gi.vx - gj.vx) * nx + (gi.vy - gj.vy) * ny + (gi.vz - gj.vz) * nz);
+      hfd[q] = fd;
+    }
+    if constexpr (K::kFriction) {
+      // advance_tangential_spring (laws/tangential_spring.hpp), spelled out
+      // with selections in place of its branches.
+      const double ai = gi.radius - 0.5 * xi, aj = gj.radius - 0.5 * xi;  // centre to contact point
+      // Slip velocity of the contact points: translation minus (a_i w_i + a_j w_j) x n.
+      const double ox = ai * gi.uwx + aj * gj.uwx, oy = ai * gi.uwy + aj * gj.uwy, oz = ai * gi.uwz + aj * gj.uwz;
+      const double vcx = (gi.ux - gj.ux) - (oy * nz - oz * ny);
+      const double vcy = (gi.uy - gj.uy) - (oz * nx - ox * nz);
+      const double vcz = (gi.uz - gj.uz) - (ox * ny - oy * nx);
+      const double vcn = vcx * nx + vcy * ny + vcz * nz;
+      const double vtx = vcx - vcn * nx, vty = vcy - vcn * ny, vtz = vcz - vcn * nz;
+      double sx = hsx[q], sy = hsy[q], sz = hsz[q];
+      const double sn = sx * nx + sy * ny + sz * nz;
+      const double s2 = sx * sx + sy * sy + sz * sz;
+      const double turn = 1.0 + 0.5 * sn * sn / std::max(s2, 1e-300);  // keep |s| as the frame turns
+      sx = turn * (sx - sn * nx) + dt * vtx;
+      sy = turn * (sy - sn * ny) + dt * vty;
+      sz = turn * (sz - sn * nz) + dt * vtz;
+      const double kt = k.tangential.stiffness(k_n[q], sq), gt = t_damp * gamma;
+      double ftx = -kt * sx - gt * vtx, fty = -kt * sy - gt * vty, ftz = -kt * sz - gt * vtz;
+      const double f2 = ftx * ftx + fty * fty + ftz * ftz, limit = mu * fn;
+      const bool slide = f2 > limit * limit;
+      const double scale = slide ? limit / std::sqrt(std::max(f2, 1e-300)) : 1.0;
+      ftx *= scale;
+      fty *= scale;
+      ftz *= scale;
+      // Sliding: the spring holds only the stretch that gives the limit force.
+      const double inv_kt = kt > 0.0 ? 1.0 / kt : 0.0;
+      sx = slide ? -(ftx + gt * vtx) * inv_kt : sx;
+      sy = slide ? -(fty + gt * vty) * inv_kt : sy;
+      sz = slide ? -(ftz + gt * vtz) * inv_kt : sz;
+      hsx[q] = touching ? sx : 0.0;
+      hsy[q] = touching ? sy : 0.0;
+      hsz[q] = touching ? sz : 0.0;
+      ftx = touching ? ftx : 0.0;
+      fty = touching ? fty : 0.0;
+      ftz = touching ? ftz : 0.0;
+      fx_ += ftx;
+      fy_ += fty;
+      fz_ += ftz;
+      // Torque of f_t at the contact point: -a_i n x f_t on i, -a_j n x f_t on j.
+      const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
+      otix[q] = -ai * cx;
+      otiy[q] = -ai * cy;
+      otiz[q] = -ai * cz;
+      otjx[q] = -aj * cx;
+      otjy[q] = -aj * cy;
+      otjz[q] = -aj * cz;
+      if constexpr (K::kLedger) {
+        // The work uses the contact points' actual (half-step) motion.
+        const double px = ai * gi.wx + aj * gj.wx, py = ai * gi.wy + aj * gj.wy, pz = ai * gi.wz + aj * gj.wz;
+        const double mx = (gi.vx - gj.vx) - (py * nz - pz * ny);
+        const double my = (gi.vy - gj.vy) - (pz * nx - px * nz);
+        const double mz = (gi.vz - gj.vz) - (px * ny - py * nx);
+        owt[q] = 0.5 * dt * ((ftx + hftx[q]) * mx + (fty + hfty[q]) * my + (ftz + hftz[q]) * mz);
+        hftx[q] = ftx;
+        hfty[q] = fty;
+        hftz[q] = ftz;
+      }
+    }
+    ofx[q] = -fx_;
+    ofy[q] = -fy_;
+    ofz[q] = -fz_;
+    ovl[q] = xi;
+  }
+
+  // (2) Walls, per candidate grain.
+  max_xi = std::max(max_xi, detail::wall_contacts(k, p, kin, nl.bottom_candidates, h.walls[kBottom],
+                                                  out.walls[kBottom], d.bottom_z, 0.0, 0.0, 1.0, dt));
+  if (d.has_top()) {
+    max_xi = std::max(max_xi, detail::wall_contacts(k, p, kin, nl.top_candidates, h.walls[kTop], out.walls[kTop],
+                                                    d.top.z, d.top.v, d.top.v_predicted, -1.0, dt));
+    double up = 0;  // serial sum: same order whatever the thread count
+    for (double f : out.walls[kTop].fz) up -= f;
+    d.top.grain_force_n = up;
+  } else {
+    detail::wall_contacts(k, p, kin, {}, h.walls[kTop], out.walls[kTop], 0.0, 0.0, 0.0, -1.0, dt);
+    d.top.grain_force_n = 0;
+  }
+
+  // (3) Per grain, in a fixed order: its own pairs, those where it is the
+  // partner, its walls; body forces; then the closing half kick of the step
+  // (in.kick = dt/2; 0 outside a step), fused here to sweep memory once.
+  const std::int32_t* __restrict off = nl.offsets.data();
+  const std::int32_t* __restrict ioff = nl.incoming_offsets.data();
+  const std::int32_t* __restrict inc = nl.incoming.data();
+  const std::int32_t* __restrict slot[2] = {nl.bottom_slot.data(), nl.top_slot.data()};
+  const WallForces* walls = out.walls.data();
+  const double* __restrict mass = p.mass.data();
+  const double* __restrict im = p.inv_mass.data();
+  const double* __restrict ii = p.inv_inertia.data();
+  double* __restrict vx = p.vx.data();
+  double* __restrict vy = p.vy.data();
+  double* __restrict vz = p.vz.data();
+  double* __restrict wx = p.wx.data();
+  double* __restrict wy = p.wy.data();
+  double* __restrict wz = p.wz.data();
   double* __restrict fx = p.fx.data();
   double* __restrict fy = p.fy.data();
   double* __restrict fz = p.fz.data();
   double* __restrict tx = p.tx.data();
   double* __restrict ty = p.ty.data();
   double* __restrict tz = p.tz.data();
-  const std::int32_t* __restrict off = nl.offsets.data();
-  const std::int32_t* __restrict partner = nl.partner.data();
-  const std::int8_t* __restrict shx = nl.shift_x.data();
-  const std::int8_t* __restrict shy = nl.shift_y.data();
-  const double* __restrict k_n = nl.k_n.data();
-  const double* __restrict damp_base = nl.damp_base.data();
-  const double* __restrict coh_f = nl.coh_plateau.data();
-  const double* __restrict coh_iw = nl.coh_inv_width.data();
-  double* __restrict ofx = out.fx.data();
-  double* __restrict ofy = out.fy.data();
-  double* __restrict ofz = out.fz.data();
-  double* __restrict otx = out.tx.data();
-  double* __restrict oty = out.ty.data();
-  double* __restrict otz = out.tz.data();
-  double* __restrict ovl = out.overlap.data();
-  double* __restrict hsx = h.pairs.sx.data();
-  double* __restrict hsy = h.pairs.sy.data();
-  double* __restrict hsz = h.pairs.sz.data();
-  double* __restrict hfd = h.pairs.prev_fd.data();
-  double* __restrict hftx = h.pairs.prev_ftx.data();
-  double* __restrict hfty = h.pairs.prev_fty.data();
-  double* __restrict hftz = h.pairs.prev_ftz.data();
-  double* __restrict led_d = ledger.normal_damping_work.data();
-  double* __restrict led_t = ledger.tangential_work.data();
-  const double lx = d.lx, ly = d.ly, dt = in.dt;
-  const double alpha_check = k.damping.alpha;
-  (void)alpha_check;
-
-  double max_xi = 0;
-
-  // (1) Pairs. Row i is owned by one thread; partner contributions go to the
-  // pair's own slots, never to another grain's accumulator.
-#pragma omp parallel for schedule(static) reduction(max : max_xi) if (n >= kMinParallelItems)
+  [[maybe_unused]] double* __restrict led_d = ledger.normal_damping_work.data();
+  [[maybe_unused]] double* __restrict led_t = ledger.tangential_work.data();
+  double* __restrict led_b = ledger.background_work.data();
+  const Vec3 g = in.gravity;
+  const double drag = in.background_damping, kick = in.kick;
+  const int nwalls = d.has_top() ? 2 : 1;
+#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
   for (std::int32_t i = 0; i < n; ++i) {
-    const double xi0 = x[i], yi0 = y[i], zi0 = z[i], ri = rad[i];
-    const Vec3 vi{vx[i], vy[i], vz[i]};
-    const Vec3 ui{ux[i], uy[i], uz[i]};
-    [[maybe_unused]] const Vec3 wi{wx[i], wy[i], wz[i]};
     Vec3 F{}, T{};
     [[maybe_unused]] double w_damp = 0, w_tan = 0;
     for (std::int32_t q = off[i]; q < off[i + 1]; ++q) {
-      const std::int32_t j = partner[q];
-      // Image first, then the difference: near the seam both terms are small,
-      // so wrapping a grain (x -> x - L, exact) leaves dx bit-identical.
-      const double dx = xi0 - (x[j] + shx[q] * lx);
-      const double dy = yi0 - (y[j] + shy[q] * ly);
-      const double dz = zi0 - z[j];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      const double rsum = ri + rad[j];
-      if (r2 >= rsum * rsum) {
-        // Apart: the contact's memory ends with it (a new contact starts a new spring).
-        ofx[q] = ofy[q] = ofz[q] = ovl[q] = 0;
-        if constexpr (K::kFriction) {
-          otx[q] = oty[q] = otz[q] = 0;
-          hsx[q] = hsy[q] = hsz[q] = 0;
-        }
-        if constexpr (K::kLedger) {
-          hfd[q] = 0;
-          if constexpr (K::kFriction) hftx[q] = hfty[q] = hftz[q] = 0;
-        }
-        continue;
-      }
-      const double r = std::sqrt(r2);
-      const double inv_r = 1.0 / r;
-      const Vec3 nrm{dx * inv_r, dy * inv_r, dz * inv_r};  // unit normal from j to i
-      const double xi = rsum - r;
-      const double sq = std::sqrt(xi);
-      max_xi = std::max(max_xi, xi);
-      const Vec3 vrel{vi.x - vx[j], vi.y - vy[j], vi.z - vz[j]};
-      const double vn = dot(vrel, nrm);  // = -dxi/dt over the last step (half-step velocities)
-      // The dashpot acts on the relative speed now, predicted to second order.
-      const double un = (ui.x - ux[j]) * nrm.x + (ui.y - uy[j]) * nrm.y + (ui.z - uz[j]) * nrm.z;
-      const double fe = HertzNormal::force(k_n[q], xi, sq);
-      const double gamma = k.damping.coefficient(damp_base[q], sq);
-      const double fn = std::max(0.0, fe - gamma * un);  // clamp: the dashpot never pulls
-      double fnet = fn;
-      if constexpr (K::kCohesion) fnet -= K::Cohesion::force(coh_f[q], coh_iw[q], xi);
-      Vec3 f = fnet * nrm;
-      if constexpr (K::kLedger) {
-        // Trapezoidal work over the last step: the displacement was dt v(n-1/2)
-        // and the force went linearly from its previous value to this one.
-        const double fd = fn - fe;
-        w_damp += 0.5 * dt * (fd + hfd[q]) * vn;
-        hfd[q] = fd;
-      }
+      F.x -= ofx[q];
+      F.y -= ofy[q];
+      F.z -= ofz[q];
       if constexpr (K::kFriction) {
-        const Vec3 wj{wx[j], wy[j], wz[j]};
-        const double ai = ri - 0.5 * xi, aj = rad[j] - 0.5 * xi;  // centre to contact point
-        const Vec3 vc = vrel - cross(ai * wi + aj * wj, nrm);     // contact-point slip velocity
-        const Vec3 vt = vc - dot(vc, nrm) * nrm;
-        Vec3 s{hsx[q], hsy[q], hsz[q]};
-        const double kt = k.tangential.stiffness(k_n[q], sq);
-        const Vec3 ft = advance_tangential_spring(k.tangential, s, nrm, vt, kt,
-                                                  k.tangential.damping_ratio * gamma, fn, dt);
-        hsx[q] = s.x;
-        hsy[q] = s.y;
-        hsz[q] = s.z;
-        f += ft;
-        // Torque of f_t at the contact point: -a_i n x f_t on i, -a_j n x f_t on j.
-        const Vec3 c = cross(nrm, ft);
-        T -= ai * c;
-        otx[q] = -aj * c.x;
-        oty[q] = -aj * c.y;
-        otz[q] = -aj * c.z;
-        if constexpr (K::kLedger) {
-          w_tan += 0.5 * dt * ((ft.x + hftx[q]) * vc.x + (ft.y + hfty[q]) * vc.y + (ft.z + hftz[q]) * vc.z);
-          hftx[q] = ft.x;
-          hfty[q] = ft.y;
-          hftz[q] = ft.z;
-        }
+        T.x += otix[q];
+        T.y += otiy[q];
+        T.z += otiz[q];
       }
-      F += f;
-      ofx[q] = -f.x;
-      ofy[q] = -f.y;
-      ofz[q] = -f.z;
-      ovl[q] = xi;
+      if constexpr (K::kLedger) {
+        w_damp += owd[q];
+        if constexpr (K::kFriction) w_tan += owt[q];
+      }
     }
-    fx[i] = F.x;
-    fy[i] = F.y;
-    fz[i] = F.z;
-    tx[i] = T.x;
-    ty[i] = T.y;
-    tz[i] = T.z;
-    if constexpr (K::kLedger) {
-      led_d[i] += w_damp;
-      led_t[i] += w_tan;
-    }
-  }
-
-  // (2) Gather partner contributions in a fixed order; add body forces.
-  const std::int32_t* __restrict ioff = nl.incoming_offsets.data();
-  const std::int32_t* __restrict inc = nl.incoming.data();
-  const double* __restrict mass = p.mass.data();
-  const Vec3 g = in.gravity;
-  const double drag = in.background_damping;
-  double* __restrict led_b = ledger.background_work.data();
-#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
-  for (std::int32_t i = 0; i < n; ++i) {
-    Vec3 F{fx[i], fy[i], fz[i]};
     for (std::int32_t r = ioff[i]; r < ioff[i + 1]; ++r) {
       const std::int32_t q = inc[r];
       F.x += ofx[q];
       F.y += ofy[q];
       F.z += ofz[q];
-    }
-    if constexpr (K::kFriction) {
-      Vec3 T{tx[i], ty[i], tz[i]};
-      for (std::int32_t r = ioff[i]; r < ioff[i + 1]; ++r) {
-        const std::int32_t q = inc[r];
-        T.x += otx[q];
-        T.y += oty[q];
-        T.z += otz[q];
+      if constexpr (K::kFriction) {
+        T.x += otjx[q];
+        T.y += otjy[q];
+        T.z += otjz[q];
       }
-      tx[i] = T.x;
-      ty[i] = T.y;
-      tz[i] = T.z;
+    }
+    for (int w = 0; w < nwalls; ++w) {
+      const std::int32_t c = slot[w][i];
+      if (c < 0) continue;
+      F.x += walls[w].fx[c];
+      F.y += walls[w].fy[c];
+      F.z += walls[w].fz[c];
+      if constexpr (K::kFriction) {
+        T.x += walls[w].tx[c];
+        T.y += walls[w].ty[c];
+        T.z += walls[w].tz[c];
+      }
+      if constexpr (K::kLedger) {
+        w_damp += walls[w].damping_work[c];
+        w_tan += walls[w].tangential_work[c];
+      }
+    }
+    if constexpr (K::kLedger) {
+      led_d[i] += w_damp;
+      led_t[i] += w_tan;
     }
     F += mass[i] * g;
     if (drag > 0) {
@@ -322,23 +429,15 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
     fx[i] = F.x;
     fy[i] = F.y;
     fz[i] = F.z;
-  }
-
-  // (3) Walls.
-  max_xi = std::max(max_xi, detail::wall_contacts(k, p, nl.bottom_candidates, h.walls[kBottom],
-                                                  out.walls[kBottom], ledger, d.bottom_z, 0.0, 0.0, 1.0, dt));
-  if (d.has_top()) {
-    max_xi = std::max(max_xi, detail::wall_contacts(k, p, nl.top_candidates, h.walls[kTop], out.walls[kTop],
-                                                    ledger, d.top.z, d.top.v, d.top.v_predicted, -1.0, dt));
-    double up = 0;  // serial sum: same order whatever the thread count
-    for (double f : out.walls[kTop].fz) up -= f;
-    d.top.grain_force_n = up;
-  } else {
-    out.walls[kTop].fx.clear();
-    out.walls[kTop].fy.clear();
-    out.walls[kTop].fz.clear();
-    out.walls[kTop].overlap.clear();
-    d.top.grain_force_n = 0;
+    tx[i] = T.x;
+    ty[i] = T.y;
+    tz[i] = T.z;
+    vx[i] += kick * F.x * im[i];
+    vy[i] += kick * F.y * im[i];
+    vz[i] += kick * F.z * im[i];
+    wx[i] += kick * T.x * ii[i];
+    wy[i] += kick * T.y * ii[i];
+    wz[i] += kick * T.z * ii[i];
   }
   return ForceSummary{max_xi};
 }

@@ -191,6 +191,9 @@ void build_pairs(const ParticleStore& p, const Domain& d, const NeighborSettings
     q += L.partner.size();
   }
   for (int i = 0; i < n; ++i) out.offsets[i + 1] += out.offsets[i];
+  out.row.resize(total);
+  for (int i = 0; i < n; ++i)
+    for (std::int32_t k = out.offsets[i]; k < out.offsets[i + 1]; ++k) out.row[k] = i;
 
   // Transposed index: for every grain, the pairs in which it is the partner.
   out.incoming_offsets.assign(n + 1, 0);
@@ -207,10 +210,17 @@ void build_pairs(const ParticleStore& p, const Domain& d, const NeighborSettings
   // before the next rebuild (grain and wall each move less than skin/2).
   out.bottom_candidates.clear();
   out.top_candidates.clear();
+  out.bottom_slot.assign(n, -1);
+  out.top_slot.assign(n, -1);
   for (int i = 0; i < n; ++i) {
-    const std::size_t u = i;
-    if (p.z[u] - p.radius[u] < d.bottom_z + skin) out.bottom_candidates.push_back(i);
-    if (d.has_top() && p.z[u] + p.radius[u] > d.top.z - skin) out.top_candidates.push_back(i);
+    if (p.z[i] - p.radius[i] < d.bottom_z + skin) {
+      out.bottom_slot[i] = static_cast<std::int32_t>(out.bottom_candidates.size());
+      out.bottom_candidates.push_back(i);
+    }
+    if (d.has_top() && p.z[i] + p.radius[i] > d.top.z - skin) {
+      out.top_slot[i] = static_cast<std::int32_t>(out.top_candidates.size());
+      out.top_candidates.push_back(i);
+    }
   }
 
   out.ref_x = p.x;
@@ -218,27 +228,6 @@ void build_pairs(const ParticleStore& p, const Domain& d, const NeighborSettings
   out.ref_z = p.z;
   out.ref_top_z = d.top.z;
   ++out.builds;
-}
-
-bool rebuild_due(const ParticleStore& p, const Domain& d, const NeighborSettings& s, const NeighborList& nl) {
-  if (nl.ref_x.size() != p.size()) return true;
-  const double limit2 = 0.25 * s.skin_m * s.skin_m;
-  if (d.has_top() && !(std::fabs(d.top.z - nl.ref_top_z) <= 0.5 * s.skin_m)) return true;
-  const int n = static_cast<int>(p.size());
-  const double* x = p.x.data();
-  const double* y = p.y.data();
-  const double* z = p.z.data();
-  const double* rx = nl.ref_x.data();
-  const double* ry = nl.ref_y.data();
-  const double* rz = nl.ref_z.data();
-  int due = 0;
-  // A NaN fails every comparison, so !(d2 <= limit) also catches it.
-#pragma omp parallel for schedule(static) reduction(| : due) if (n >= kMinParallelItems)
-  for (int i = 0; i < n; ++i) {
-    const double dx = x[i] - rx[i], dy = y[i] - ry[i], dz = z[i] - rz[i];
-    due |= !(dx * dx + dy * dy + dz * dz <= limit2);
-  }
-  return due != 0;
 }
 
 }  // namespace regoseis::dem

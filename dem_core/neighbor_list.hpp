@@ -23,6 +23,7 @@ struct NeighborSettings {
 struct NeighborList {
   std::vector<std::int32_t> offsets;   // N + 1
   std::vector<std::int32_t> partner;   // j for each pair
+  std::vector<std::int32_t> row;       // i for each pair (the row it belongs to)
   std::vector<std::int8_t> shift_x, shift_y;  // image of j, -1, 0 or 1
   std::vector<std::int32_t> incoming_offsets;  // N + 1: pairs in which a grain is j
   std::vector<std::int32_t> incoming;          // pair indices, grouped by j
@@ -30,6 +31,7 @@ struct NeighborList {
   std::vector<double> damp_base;  // sqrt(m* k_n), the Tsuji prefactor
   std::vector<double> coh_plateau, coh_inv_width;  // cohesion F_c [N] and 1/w [1/m] (cohesive runs)
   std::vector<std::int32_t> bottom_candidates, top_candidates;  // grains that may touch a wall
+  std::vector<std::int32_t> bottom_slot, top_slot;  // per grain: index into the candidates, or -1
   std::vector<double> ref_x, ref_y, ref_z;  // positions at the build
   double ref_top_z = 0;                     // top wall height at the build
   std::int64_t builds = 0;
@@ -51,10 +53,5 @@ std::vector<std::int32_t> sort_by_cell(ParticleStore& p, const Domain& d, const 
 /// independent of the thread count.
 void build_pairs(const ParticleStore& p, const Domain& d, const NeighborSettings& s,
                  NeighborList& out);
-
-/// True when a rebuild is due: some grain moved more than skin/2 since the
-/// build, the top wall moved more than skin/2, or a coordinate is not finite.
-bool rebuild_due(const ParticleStore& p, const Domain& d, const NeighborSettings& s,
-                 const NeighborList& nl);
 
 }  // namespace regoseis::dem

@@ -6,5 +6,7 @@
 namespace regoseis::dem {
 
 inline constexpr int kMinParallelItems = 1024;
+/// Wall contacts are heavier per item (and serial work caps the speed-up).
+inline constexpr int kMinParallelWallItems = 128;
 
 }  // namespace regoseis::dem

@@ -11,7 +11,6 @@ void ParticleStore::add(double px, double py, double pz, double r, double densit
   image_x.push_back(0); image_y.push_back(0);
   vx.push_back(0); vy.push_back(0); vz.push_back(0);
   wx.push_back(0); wy.push_back(0); wz.push_back(0);
-  ux.push_back(0); uy.push_back(0); uz.push_back(0);
   fx.push_back(0); fy.push_back(0); fz.push_back(0);
   tx.push_back(0); ty.push_back(0); tz.push_back(0);
   radius.push_back(r);

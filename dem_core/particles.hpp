@@ -16,11 +16,6 @@ struct ParticleStore {
   std::vector<std::int32_t> image_x, image_y;  // periodic images crossed (unwrapped x = x + image_x Lx)
   std::vector<double> vx, vy, vz;       // velocity [m/s]
   std::vector<double> wx, wy, wz;       // angular velocity [rad/s]
-  // Velocity predicted at the time of the force evaluation, v(n) + dt F(n)/m,
-  // set by the integrator before each evaluation. The dashpots use it: with the
-  // half-step velocity v(n+1/2) they would lag by dt/2 and over-damp (e = 0.1
-  // came out 4-6% low at dt = t_c/50); the prediction is second-order.
-  std::vector<double> ux, uy, uz;
   std::vector<double> fx, fy, fz;       // total force of the last evaluation [N]
   std::vector<double> tx, ty, tz;       // total torque of the last evaluation [N m]
   std::vector<double> radius;           // [m]
@@ -50,7 +45,7 @@ struct ParticleStore {
   template <class F>
   void for_each_array(F&& f) {
     f(id); f(x); f(y); f(z); f(image_x); f(image_y);
-    f(vx); f(vy); f(vz); f(wx); f(wy); f(wz); f(ux); f(uy); f(uz);
+    f(vx); f(vy); f(vz); f(wx); f(wy); f(wz);
     f(fx); f(fy); f(fz); f(tx); f(ty); f(tz);
     f(radius); f(mass); f(inv_mass); f(inv_inertia);
   }

@@ -58,7 +58,7 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore grains) : s_(s
   st_.ledger.background_work.assign(n, 0.0);
   rebuild();
   predict_current_velocities();
-  evaluate_forces(0.0);
+  evaluate_forces(0.0, 0.0);
 }
 
 Simulation::Simulation(SimulationSettings settings, SimulationState state)
@@ -121,19 +121,17 @@ void Simulation::rebuild() {
 }
 
 void Simulation::predict_current_velocities() {
-  ParticleStore& p = st_.particles;
-  p.ux = p.vx;
-  p.uy = p.vy;
-  p.uz = p.vz;
   st_.top.v_predicted = st_.top.v;
+  workspace_.packed = false;  // evaluate_forces(0) packs u = v
 }
 
-double Simulation::evaluate_forces(double dt) {
-  ForceInputs in{dt, s_.gravity, s_.background_damping};
+double Simulation::evaluate_forces(double dt, double kick) {
+  ForceInputs in{dt, s_.gravity, s_.background_damping, kick};
   domain_.top = st_.top;
   const ForceSummary sum = std::visit(
       [&](const auto& k) {
-        return compute_forces(k, st_.particles, st_.neighbors, st_.history, st_.forces, st_.ledger, domain_, in);
+        return compute_forces(k, st_.particles, st_.neighbors, st_.history, st_.forces, st_.ledger, domain_, in,
+                              workspace_);
       },
       kernel_);
   st_.top.grain_force_n = domain_.top.grain_force_n;
@@ -153,9 +151,6 @@ void Simulation::step() {
   double* __restrict wx = p.wx.data();
   double* __restrict wy = p.wy.data();
   double* __restrict wz = p.wz.data();
-  double* __restrict ux = p.ux.data();
-  double* __restrict uy = p.uy.data();
-  double* __restrict uz = p.uz.data();
   const double* __restrict fx = p.fx.data();
   const double* __restrict fy = p.fy.data();
   const double* __restrict fz = p.fz.data();
@@ -166,8 +161,17 @@ void Simulation::step() {
   const double* __restrict ii = p.inv_inertia.data();
   const double h = 0.5 * dt;
 
-  // Kick and drift.
-#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
+  // Kick and drift; check the displacement since the last build and pack the
+  // force loop's hot copy in the same pass (one sweep over memory).
+  workspace_.kin.resize(p.size());
+  GrainKinematics* __restrict kin = workspace_.kin.data();
+  const double* __restrict rx = st_.neighbors.ref_x.data();
+  const double* __restrict ry = st_.neighbors.ref_y.data();
+  const double* __restrict rz = st_.neighbors.ref_z.data();
+  const double limit2 = 0.25 * s_.neighbors.skin_m * s_.neighbors.skin_m;
+  const bool have_refs = st_.neighbors.ref_x.size() == p.size();
+  int moved = 0;
+#pragma omp parallel for schedule(static) reduction(| : moved) if (n >= kMinParallelItems)
   for (std::int32_t i = 0; i < n; ++i) {
     vx[i] += h * fx[i] * im[i];
     vy[i] += h * fy[i] * im[i];
@@ -178,10 +182,13 @@ void Simulation::step() {
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];
     z[i] += dt * vz[i];
-    ux[i] = vx[i] + h * fx[i] * im[i];
-    uy[i] = vy[i] + h * fy[i] * im[i];
-    uz[i] = vz[i] + h * fz[i] * im[i];
+    if (have_refs) {
+      const double ex = x[i] - rx[i], ey = y[i] - ry[i], ez = z[i] - rz[i];
+      moved |= !(ex * ex + ey * ey + ez * ez <= limit2);  // also true for NaN
+    }
+    kin[i] = kinematics_of(p, static_cast<std::size_t>(i), dt);
   }
+  workspace_.packed = true;
   TopWall& top = st_.top;
   const double g_before = top.grain_force_n;
   if (top.mode == TopWallMode::piston) {
@@ -195,10 +202,16 @@ void Simulation::step() {
   }
   domain_.top = top;
 
-  if (rebuild_due(p, domain_, s_.neighbors, st_.neighbors)) rebuild();
-  const double max_overlap = evaluate_forces(dt);
+  const bool wall_moved =
+      domain_.has_top() && !(std::fabs(top.z - st_.neighbors.ref_top_z) <= 0.5 * s_.neighbors.skin_m);
+  if (moved || !have_refs || wall_moved) {
+    rebuild();
+    pack_kinematics(p, dt, workspace_);  // the rebuild re-sorted the grains
+  }
+  // Forces, then the closing half kick of the grains (fused in the force loop).
+  const double max_overlap = evaluate_forces(dt, h);
 
-  // Kick.
+  // The top wall's closing half kick.
   if (top.mode == TopWallMode::piston) {
     const Piston& pp = top.piston;
     const double damping = pp.damping_n_s_m * top.v;
@@ -208,15 +221,6 @@ void Simulation::step() {
   } else if (top.mode == TopWallMode::path && s_.contact.energy_ledger) {
     // The wall pushes the grains with -G while moving at v: work -G v dt (trapezoid in G).
     st_.ledger.external_work -= 0.5 * (g_before + top.grain_force_n) * top.v * dt;
-  }
-#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
-  for (std::int32_t i = 0; i < n; ++i) {
-    vx[i] += h * fx[i] * im[i];
-    vy[i] += h * fy[i] * im[i];
-    vz[i] += h * fz[i] * im[i];
-    wx[i] += h * tx[i] * ii[i];
-    wy[i] += h * ty[i] * ii[i];
-    wz[i] += h * tz[i] * ii[i];
   }
   st_.time_s += dt;
   ++st_.step;
@@ -329,7 +333,7 @@ void Simulation::set_contact_model(const ContactModel& model) {
   // trapezoid: evaluate them now, without advancing the springs.
   if (model.energy_ledger && !ledger_was_on) {
     predict_current_velocities();
-    evaluate_forces(0.0);
+    evaluate_forces(0.0, 0.0);
   }
 }
 

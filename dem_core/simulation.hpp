@@ -13,6 +13,7 @@
 #include "dem_core/contact_history.hpp"
 #include "dem_core/contact_kernel.hpp"
 #include "dem_core/contact_model.hpp"
+#include "dem_core/force_loop.hpp"
 #include "dem_core/neighbor_list.hpp"
 #include "dem_core/particles.hpp"
 #include "dem_core/vec3.hpp"
@@ -90,8 +91,9 @@ class Simulation {
   void resize_memory();
   void predict_current_velocities();  // u = v, for evaluations outside a step
   /// Forces at the current positions and velocities; springs advance by dt
-  /// (0 on construction and after changing the model).
-  double evaluate_forces(double dt);
+  /// (0 on construction and after changing the model); then velocities get
+  /// the half kick `kick` with the new forces (dt/2 in a step, else 0).
+  double evaluate_forces(double dt, double kick);
   void check_overlaps(double max_overlap) const;
   void check_grains() const;
 
@@ -99,6 +101,7 @@ class Simulation {
   SimulationState st_;
   Domain domain_;  // s_.domain with the live top wall
   AnyKernel kernel_;
+  ForceWorkspace workspace_;  // scratch, not state
   double r_min_ = 0;
 };
 

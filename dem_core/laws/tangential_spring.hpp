@@ -50,10 +50,11 @@ inline Vec3 advance_tangential_spring(const Spring& law, Vec3& s, Vec3 n, Vec3 v
                                       double gamma_t, double f_n, double dt) {
   const double sn = dot(s, n);
   if (sn != 0.0) {
-    const double before = norm2(s);
-    s -= sn * n;
-    const double after = norm2(s);
-    if (after > 0.0) s = std::sqrt(before / after) * s;
+    // Project and restore the length: |s - (s.n) n|^2 = |s|^2 - (s.n)^2, so the
+    // factor is (1 - c)^(-1/2) with c = (s.n)^2/|s|^2, the squared sine of the
+    // frame's turn this step (~1e-10); 1 + c/2 is exact to O(c^2).
+    const double c = sn * sn / norm2(s);
+    s = (1.0 + 0.5 * c) * (s - sn * n);
   }
   s += dt * v_t;
   Vec3 f = -(k_t * s) - gamma_t * v_t;

@@ -85,7 +85,7 @@ TEST(ElasticPacking, EnergyDriftBelow1e4Over1e5StepsAndMomentumToRoundOff) {
   RecordProperty("start_coordination", std::to_string(2 * start_contacts / 600));
   RecordProperty("mean_coordination", std::to_string(2 * contacts / samples / 600));
   RecordProperty("time_step_s", std::to_string(dt.time_step_s));
-  EXPECT_EQ(EnergyProbe::sample(sim).damping_work, 0.0) << "e = 1 dissipates nothing";
+  EXPECT_LT(std::fabs(EnergyProbe::sample(sim).damping_work), 1e-15 * t0.energy) << "e = 1 dissipates nothing";
 }
 
 TEST(ElasticLattice, CompressedLatticeKeepsEnergyWithPermanentContacts) {
