@@ -10,6 +10,7 @@
 #include "common/provenance.hpp"
 #include "dem_core/material.hpp"
 #include "validation/chain.hpp"
+#include "column/lammps_data.hpp"
 #include "validation/collisions.hpp"
 #include "validation/reference_column.hpp"
 
@@ -120,12 +121,18 @@ struct BenchOptions {
   int threads = 0;  // 0: OpenMP's default
   long steps = 4000;
   std::string format = "text";
+  std::string export_lammps;  // write the scene as a LAMMPS data file first
 };
 
 void run_bench(const BenchOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const int threads = omp_get_max_threads();
   validation::ReferenceColumn c = validation::reference_column();
+  if (!o.export_lammps.empty()) {
+    column::LammpsBox box{0, c.settings.domain.lx, 0, c.settings.domain.ly, c.settings.domain.bottom_z,
+                          c.settings.domain.top.z};
+    column::write_lammps_data(o.export_lammps, c.grains, box, "regoseis bench reference column", true);
+  }
   dem::Simulation sim(c.settings, c.grains);
   dem::SliceEnergyProbe probe{c.slices};
   const long sample_every = 25;  // 5e-5 s at 2e-6 s, the study's clock
@@ -170,6 +177,8 @@ void add_validation_commands(CLI::App& app) {
   b->add_option("--threads", bench->threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
   b->add_option("--steps", bench->steps, "Steps to time")->check(CLI::Range(10L, 100000000L));
   b->add_option("--format", bench->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  b->add_option("--export-lammps", bench->export_lammps,
+                "Also write the scene as a LAMMPS data file (for bench/peer_lammps.sh)");
   b->callback([bench] { run_bench(*bench); });
 
   auto opts = std::make_shared<CollideOptions>();

@@ -1,0 +1,3 @@
+# column: the seismic column experiment (SPEC section 2) on top of dem_core.
+add_library(regoseis_column STATIC lammps_data.cpp)
+target_link_libraries(regoseis_column PUBLIC regoseis_dem regoseis_io)

@@ -7,6 +7,6 @@ namespace regoseis::dem {
 
 inline constexpr int kMinParallelItems = 1024;
 /// Wall contacts are heavier per item (and serial work caps the speed-up).
-inline constexpr int kMinParallelWallItems = 128;
+inline constexpr int kMinParallelWallItems = 64;
 
 }  // namespace regoseis::dem

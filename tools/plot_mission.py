@@ -8,7 +8,7 @@ thresholds as dashed lines, and marks where the curve crosses them.
 
 Uses Debian's python3 with matplotlib (python3-matplotlib), Agg backend:
 
-    /usr/bin/python3 tools/plot_mission.py --regoseis build/release/cli/regoseis \
+    /usr/bin/python3 tools/plot_mission.py --regoseis build/release/regoseis \
         --scenarios scenarios/mission --out mission_ground_speed.png
     /usr/bin/python3 tools/plot_mission.py --json ryugu.json dart.json --out two.png
 """
@@ -127,7 +127,7 @@ def main():
     src = ap.add_mutually_exclusive_group()
     src.add_argument("--scenarios", default="scenarios/mission", help="folder of scenario files (default %(default)s)")
     src.add_argument("--json", nargs="+", metavar="FILE", help="read these JSON reports instead of running regoseis")
-    ap.add_argument("--regoseis", default="build/release/cli/regoseis", help="the regoseis binary (default %(default)s)")
+    ap.add_argument("--regoseis", default="build/release/regoseis", help="the regoseis binary (default %(default)s)")
     ap.add_argument("--law", choices=["study", "default"], help="passed on as --law")
     ap.add_argument("--calibration", help="passed on as --calibration FILE")
     ap.add_argument("--floor", type=float, default=1e-6, help="lowest speed drawn [m/s] (default %(default)g)")

@@ -1,0 +1,51 @@
+# Checks that #include directives point one way through the layers:
+#   cli -> mission, calibrate, column, validation, io, dem_core, common
+#   mission -> calibrate/laws, io, common       (never the DEM)
+#   calibrate -> column, dem_core, io, common  (calibrate/laws: io, common only)
+#   column -> dem_core, io, common
+#   validation -> dem_core, common
+#   dem_core -> common                         (no files, fits or missions)
+#   io -> common; common -> nothing
+# Run: cmake -DSOURCE_DIR=<repo> -P check_layers.cmake
+
+set(allowed_common "common")
+set(allowed_io "common;io")
+set(allowed_dem_core "common;dem_core")
+set(allowed_validation "common;dem_core;validation")
+set(allowed_column "common;io;dem_core;column")
+set(allowed_calibrate_laws "common;io;calibrate/laws")
+set(allowed_calibrate "common;io;dem_core;column;calibrate")
+set(allowed_mission "common;io;calibrate/laws;mission")
+
+set(failures "")
+foreach(module common io dem_core validation column calibrate mission)
+  file(GLOB_RECURSE files "${SOURCE_DIR}/${module}/*.hpp" "${SOURCE_DIR}/${module}/*.cpp")
+  foreach(f ${files})
+    file(RELATIVE_PATH rel "${SOURCE_DIR}" "${f}")
+    set(layer ${module})
+    if(rel MATCHES "^calibrate/laws/")
+      set(layer calibrate_laws)
+    endif()
+    file(STRINGS "${f}" includes REGEX "^#include \"[a-z_]+/")
+    foreach(line ${includes})
+      string(REGEX REPLACE "^#include \"([^\"]+)\".*" "\\1" target "${line}")
+      set(ok FALSE)
+      foreach(prefix ${allowed_${layer}})
+        string(LENGTH "${prefix}/" n)
+        string(SUBSTRING "${target}" 0 ${n} head)
+        if(head STREQUAL "${prefix}/")
+          set(ok TRUE)
+        endif()
+      endforeach()
+      if(NOT ok)
+        list(APPEND failures "${rel} (${layer}) includes ${target}")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
+if(failures)
+  list(JOIN failures "\n  " text)
+  message(FATAL_ERROR "layering violated:\n  ${text}")
+endif()
+message(STATUS "layers point one way")
