@@ -1,5 +1,236 @@
+// `regoseis simulate SCENE`: one seismic column experiment from a scene file,
+// with a human summary or JSON on stdout, progress on stderr, and an HDF5 run file.
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
 #include "cli/commands.hpp"
+#include "column/observables.hpp"
+#include "column/protocol.hpp"
+#include "column/run_file.hpp"
+#include "column/scene_file.hpp"
+#include "common/errors.hpp"
+#include "common/json.hpp"
+#include "common/provenance.hpp"
+#include "io/atomic_file.hpp"
 
 namespace regoseis::cli {
-void add_column_commands(CLI::App&) {}
+
+namespace {
+
+struct SimulateOptions {
+  std::string scene;
+  std::optional<double> pressure_pa, kick_m_s;
+  std::string out;
+  bool overwrite = false;
+  std::string format = "text";
+  std::string cache_dir;
+  bool no_cache = false;
+  int threads = 0;
+};
+
+/// Progress on stderr: a rewritten line with an ETA on a terminal, a plain line
+/// every ten seconds otherwise (logs, CI).
+class ProgressPrinter {
+ public:
+  ProgressPrinter() : tty_(::isatty(2) != 0) {}
+  void operator()(const column::Progress& p) {
+    const double frac = p.phase_length_s > 0 ? std::min(1.0, p.phase_time_s / p.phase_length_s) : 0.0;
+    const auto now = std::chrono::steady_clock::now();
+    if (p.phase != phase_) {
+      phase_ = p.phase;
+      phase_start_ = now;
+    }
+    const double elapsed = std::chrono::duration<double>(now - phase_start_).count();
+    const double eta = frac > 0.02 ? elapsed * (1 - frac) / frac : -1;
+    char line[200];
+    std::snprintf(line, sizeof line, "%-12s %5.1f%%  t = %.4g of %.3g s  dt = %.3g s  steps %lld  ETA %s",
+                  column::phase_name(p.phase), 100 * frac, p.phase_time_s, p.phase_length_s, p.time_step_s,
+                  static_cast<long long>(p.steps), eta < 0 ? "?" : (std::to_string(static_cast<int>(eta + 0.5)) + " s").c_str());
+    if (tty_) {
+      std::fprintf(stderr, "\r%-100s", line);
+      dirty_ = true;
+    } else if (now - last_line_ > std::chrono::seconds(10)) {
+      std::fprintf(stderr, "%s\n", line);
+      last_line_ = now;
+    }
+  }
+  ~ProgressPrinter() {
+    if (dirty_) std::fprintf(stderr, "\r%-100s\r", "");
+  }
+
+ private:
+  bool tty_, dirty_ = false;
+  column::Phase phase_ = column::Phase::done;
+  std::chrono::steady_clock::time_point phase_start_{}, last_line_{};
+};
+
+std::string fmt(double v, const char* spec = "%.4g") {
+  char b[64];
+  std::snprintf(b, sizeof b, spec, v);
+  return b;
+}
+
+void run_simulate(const SimulateOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  column::ColumnScene scene = column::read_scene(o.scene);
+  if (o.pressure_pa) scene.protocol.overburden_pa = *o.pressure_pa;
+  if (o.kick_m_s) scene.protocol.kick_speed_m_s = *o.kick_m_s;
+  try {
+    scene.validate();
+  } catch (const ConfigError& e) {
+    // Only the command-line values can be wrong here: the file validated.
+    throw ConfigError(e.key() == "protocol.overburden_pa" ? "--pressure-pa" : e.key() == "protocol.kick_speed_m_s" ? "--kick-m-s" : e.key(),
+                      e.expected(), e.found());
+  }
+  // Refuse a run whose output cannot be written before spending minutes on it.
+  if (!o.out.empty()) io::AtomicFile probe(o.out, o.overwrite);
+
+  auto printer = std::make_shared<ProgressPrinter>();
+  column::ProgressCallback progress = [printer](const column::Progress& p) { (*printer)(p); };
+  const auto t0 = std::chrono::steady_clock::now();
+
+  const column::PackingCache cache(o.cache_dir.empty() ? column::default_cache_dir() : o.cache_dir);
+  std::optional<column::SettledColumn> settled;
+  bool from_cache = false;
+  if (!o.no_cache) {
+    settled = cache.load(scene);
+    from_cache = settled.has_value();
+  }
+  if (!settled) {
+    settled = column::settle_column(scene, progress);
+    if (!o.no_cache) cache.store(scene, *settled);
+  }
+  const column::WaveRecord rec = column::run_wave(scene, *settled, progress);
+  const column::Observables obs = column::compute_observables(rec);
+  printer.reset();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  column::RunProvenance prov{build_info().version, build_info().git_commit, utc_timestamp(), omp_get_max_threads(),
+                             from_cache, column::packing_key(scene)};
+  if (!o.out.empty()) column::write_run_file(o.out, scene, *settled, rec, obs, prov, o.overwrite);
+
+  const column::PackingReport& r = settled->report;
+  const std::size_t grains = settled->state.particles.size();
+  if (o.format == "json") {
+    json::Value d = json::Value::object();
+    d["scene"] = o.scene;
+    d["packing"] = scene.packing.kind == column::PackingKind::rcp ? "rcp" : "hcp";
+    d["grains"] = static_cast<long>(grains);
+    d["overburden_pa"] = scene.protocol.overburden_pa;
+    d["kick_speed_m_s"] = scene.protocol.kick_speed_m_s;
+    d["wave_speed_m_s"] = obs.wave_speed_m_s;
+    d["arrival_time_s"] = obs.arrival_time_s;
+    d["travel_distance_m"] = obs.travel_distance_m;
+    d["pressure_rise_pa"] = obs.pressure_rise_pa;
+    d["pressure_before_pa"] = obs.pressure_before_pa;
+    d["dissipated_fraction"] = obs.dissipated_fraction;
+    d["slice_arrival_time_s"] = json::Value(obs.slice_arrival_time_s);
+    d["slice_peak_energy_j"] = json::Value(obs.slice_peak_energy_j);
+    d["slice_centre_m"] = json::Value(rec.slice_centre_m);
+    d["energy_budget_error"] = obs.energy_budget_error;
+    d["kick_energy_j"] = rec.kick_energy_j;
+    d["arrived"] = obs.arrived;
+    if (!obs.note.empty()) d["note"] = obs.note;
+    d["time_step_s"] = rec.time_step_s;
+    d["wall_time_s"] = wall;
+    d["wave_wall_time_s"] = rec.wall_time_s;
+    d["settle_wall_time_s"] = from_cache ? 0.0 : settled->settle_wall_time_s;
+    json::Value pk = json::Value::object();
+    pk["from_cache"] = from_cache;
+    pk["key"] = prov.packing_key;
+    pk["coordination"] = r.coordination;
+    pk["packing_fraction"] = r.packing_fraction;
+    pk["height_m"] = r.height_m;
+    pk["top_pressure_pa"] = r.top_pressure_pa;
+    pk["bottom_pressure_pa"] = r.bottom_pressure_pa;
+    pk["jammed"] = r.jammed;
+    pk["steady"] = r.steady;
+    pk["vertical_stress_profile_pa"] = json::Value(r.slice_vertical_stress_pa);
+    if (!r.diagnosis.empty()) pk["diagnosis"] = r.diagnosis;
+    d["settled_packing"] = pk;
+    json::Value pv = json::Value::object();
+    pv["version"] = prov.version;
+    pv["git_commit"] = prov.git_commit;
+    pv["date"] = prov.date;
+    pv["threads"] = prov.threads;
+    pv["seed"] = static_cast<long>(scene.packing.seed);
+    d["provenance"] = pv;
+    if (!o.out.empty()) d["output"] = o.out;
+    std::cout << d.dump() << '\n';
+    return;
+  }
+  std::ostringstream s;
+  s << "regoseis simulate: " << o.scene << " (" << (scene.packing.kind == column::PackingKind::rcp ? "rcp" : "hcp")
+    << ", " << grains << " grains), overburden " << fmt(scene.protocol.overburden_pa) << " Pa, kick "
+    << fmt(scene.protocol.kick_speed_m_s) << " m/s\n";
+  s << "  made by " << version_line() << ", " << prov.threads << " thread(s), seed " << scene.packing.seed << "\n";
+  s << "Packing   " << (from_cache ? "from the cache (key " + prov.packing_key + ")"
+                                   : "settled in " + fmt(settled->settle_wall_time_s, "%.1f") + " s (" +
+                                         std::to_string(settled->settle_steps) + " steps)")
+    << "\n";
+  for (const auto& ph : settled->phases)
+    s << "  " << column::phase_name(ph.phase) << ": " << fmt(ph.simulated_s, "%.4g") << " s simulated, " << ph.steps
+      << " steps, " << fmt(ph.wall_s, "%.1f") << " s; then kinetic " << fmt(ph.kinetic_energy_j, "%.3g")
+      << " J, coordination " << fmt(ph.coordination, "%.2f") << ", top " << fmt(ph.top_pressure_pa, "%.3g")
+      << " Pa, bottom " << fmt(ph.bottom_pressure_pa, "%.3g") << " Pa\n";
+  s << "  coordination " << fmt(r.coordination, "%.2f") << " (load-bearing grains " << fmt(r.coordination_nonrattler, "%.2f")
+    << ", rattlers " << fmt(100 * r.rattler_fraction, "%.1f") << "%), packing fraction " << fmt(r.packing_fraction, "%.3f")
+    << ", height " << fmt(r.height_m, "%.3f") << " m\n";
+  s << "  wall pressures: top " << fmt(r.top_pressure_pa) << " Pa, bottom " << fmt(r.bottom_pressure_pa) << " Pa; "
+    << (r.jammed ? "jammed" : "NOT JAMMED") << ", " << (r.steady ? "steady" : "NOT STEADY") << "\n";
+  if (!r.diagnosis.empty()) s << "  warning: " << r.diagnosis << "\n";
+  s << "  vertical stress by slice [Pa], bottom first:";
+  for (double v : r.slice_vertical_stress_pa) s << ' ' << fmt(v, "%.3g");
+  s << "\nWave      time step " << fmt(rec.time_step_s, "%.3g") << " s, " << rec.steps << " steps, "
+    << fmt(rec.wall_time_s, "%.2f") << " s; " << rec.kicked_grains << " grains kicked, "
+    << fmt(rec.kick_energy_j, "%.3g") << " J\n";
+  if (obs.arrived) {
+    s << "  arrival at slice " << obs.arrival_slice + 1 << " from the bottom (centre "
+      << fmt(rec.slice_centre_m[obs.arrival_slice], "%.3f") << " m): " << fmt(1e3 * obs.arrival_time_s, "%.4f")
+      << " ms after the kick\n";
+    s << "  wave speed " << fmt(obs.wave_speed_m_s, "%.4g") << " m/s over " << fmt(obs.travel_distance_m, "%.3f")
+      << " m (kicked grains' mean centre to that slice's centre)\n";
+    s << "  pressure rise at arrival " << fmt(obs.pressure_rise_pa) << " Pa (container sigma_zz, from "
+      << fmt(obs.pressure_before_pa) << " Pa)\n";
+  } else {
+    s << "  no arrival: " << obs.note << "\n";
+  }
+  if (std::isfinite(obs.dissipated_fraction))
+    s << "  dissipated when the peak reaches the bottom: " << fmt(100 * obs.dissipated_fraction, "%.1f")
+      << "% of the kick energy\n";
+  s << "  energy budget closes to " << fmt(100 * obs.energy_budget_error, "%.3f") << "% of the kick energy\n";
+  s << "  slice peak times [ms], bottom first:";
+  for (double t : obs.slice_arrival_time_s) s << ' ' << (std::isfinite(t) ? fmt(1e3 * t, "%.3f") : std::string("-"));
+  s << "\n";
+  if (!o.out.empty()) s << "Output    " << o.out << "\n";
+  s << "Wall time " << fmt(wall, "%.1f") << " s\n";
+  std::cout << s.str();
+}
+
+}  // namespace
+
+void add_column_commands(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* sim = app.add_subcommand("simulate", "Run one seismic column experiment from a scene file");
+  sim->add_option("scene", o->scene, "Scene file (scenarios/column/hcp.toml, rcp.toml)")->required();
+  sim->add_option("--pressure-pa", o->pressure_pa, "Overburden pressure [Pa] (overrides the scene)");
+  sim->add_option("--kick-m-s", o->kick_m_s, "Kick speed [m/s] (overrides the scene)");
+  sim->add_option("--out", o->out, "Write the run to this HDF5 file (atomically)");
+  sim->add_flag("--overwrite", o->overwrite, "Replace --out if it exists");
+  sim->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  sim->add_option("--cache-dir", o->cache_dir, "Settled-packing cache folder (default ~/.cache/regoseis/packings)");
+  sim->add_flag("--no-cache", o->no_cache, "Settle anew and store nothing");
+  sim->add_option("--threads", o->threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
+  sim->callback([o] { run_simulate(*o); });
+}
+
 }  // namespace regoseis::cli

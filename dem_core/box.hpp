@@ -17,13 +17,15 @@ struct WallPath {
   void validate() const;
 };
 
-/// A top wall driven by a set pressure: M dv/dt = F_grains - P A - c v (gravity
-/// does not act on it). The damping c is chosen by the caller, e.g. near the
-/// critical damping of the column's lowest mode (see column/protocol).
+/// A top wall driven by a set pressure: M dv/dt = F_grains - P A - c v + M g_z,
+/// the last term only when it feels gravity (a lid that settles with the grains).
+/// The damping c is chosen by the caller, e.g. near the critical damping of the
+/// column's lowest mode (see column/protocol).
 struct Piston {
   double pressure_pa = 0;     // P [Pa], >= 0
   double mass_kg = 0;         // M [kg], > 0
   double damping_n_s_m = 0;   // c [N s/m], >= 0
+  bool feels_gravity = false;
 };
 
 enum class TopWallMode { none, fixed, path, piston };

@@ -40,14 +40,18 @@ struct ParticleStore {
   void set_velocity(std::size_t i, Vec3 v) { vx[i] = v.x; vy[i] = v.y; vz[i] = v.z; }
   void set_spin(std::size_t i, Vec3 w) { wx[i] = w.x; wy[i] = w.y; wz[i] = w.z; }
 
-  /// Applies f to every per-grain array (a generic visitor so that permute,
-  /// checkpoints and comparisons never miss a field).
+  /// Applies f(name, array) to every per-grain array: the one list of fields,
+  /// so that permute, checkpoints and comparisons never miss one.
+  template <class F>
+  void for_each_named_array(F&& f) {
+    f("id", id); f("x", x); f("y", y); f("z", z); f("image_x", image_x); f("image_y", image_y);
+    f("vx", vx); f("vy", vy); f("vz", vz); f("wx", wx); f("wy", wy); f("wz", wz);
+    f("fx", fx); f("fy", fy); f("fz", fz); f("tx", tx); f("ty", ty); f("tz", tz);
+    f("radius", radius); f("mass", mass); f("inv_mass", inv_mass); f("inv_inertia", inv_inertia);
+  }
   template <class F>
   void for_each_array(F&& f) {
-    f(id); f(x); f(y); f(z); f(image_x); f(image_y);
-    f(vx); f(vy); f(vz); f(wx); f(wy); f(wz);
-    f(fx); f(fy); f(fz); f(tx); f(ty); f(tz);
-    f(radius); f(mass); f(inv_mass); f(inv_inertia);
+    for_each_named_array([&f](const char*, auto& a) { f(a); });
   }
   template <class F>
   void for_each_array(F&& f) const {

@@ -216,7 +216,8 @@ void Simulation::step() {
     const Piston& pp = top.piston;
     const double damping = pp.damping_n_s_m * top.v;
     if (s_.contact.energy_ledger) st_.ledger.piston_damping_work -= damping * top.v * dt;
-    top.accel = (top.grain_force_n - pp.pressure_pa * domain_.area() - damping) / pp.mass_kg;
+    const double weight = pp.feels_gravity ? pp.mass_kg * s_.gravity.z : 0.0;
+    top.accel = (top.grain_force_n - pp.pressure_pa * domain_.area() - damping + weight) / pp.mass_kg;
     top.v += h * top.accel;
   } else if (top.mode == TopWallMode::path && s_.contact.energy_ledger) {
     // The wall pushes the grains with -G while moving at v: work -G v dt (trapezoid in G).
@@ -317,6 +318,19 @@ void Simulation::set_top_wall(const TopWall& top) {
   domain_.top = top;
   s_.domain.top = top;
   rebuild();  // wall candidates depend on the wall
+}
+
+void Simulation::set_piston(const Piston& piston) {
+  if (st_.top.mode != TopWallMode::piston)
+    throw ConfigError("top_wall.mode", "a piston top wall to set piston parameters on", "another mode");
+  TopWall top = st_.top;
+  top.piston = piston;
+  Domain d = s_.domain;
+  d.top = top;
+  d.validate();
+  st_.top.piston = piston;
+  domain_.top.piston = piston;
+  s_.domain.top.piston = piston;
 }
 
 void Simulation::set_contact_model(const ContactModel& model) {

@@ -63,6 +63,9 @@ class Simulation {
   void set_background_damping(double rate_per_s);
   void set_time_step(double dt_s);
   void set_top_wall(const TopWall& top);
+  /// Changes a piston's pressure, damping or weight without disturbing the
+  /// wall's position and motion (no rebuild). The top wall must be a piston.
+  void set_piston(const Piston& piston);
   /// Replaces the contact model (e.g. restitution 0.1 -> 0.5, ledger on); keeps
   /// the history of contacts that persist.
   void set_contact_model(const ContactModel& model);

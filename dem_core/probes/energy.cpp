@@ -58,8 +58,10 @@ EnergyBudget EnergyProbe::sample(const Simulation& sim) {
     }
   }
   const TopWall& top = sim.top_wall();
-  if (top.mode == TopWallMode::piston)
+  if (top.mode == TopWallMode::piston) {
     e.piston = 0.5 * top.piston.mass_kg * top.v * top.v + top.piston.pressure_pa * d.area() * top.z;
+    if (top.piston.feels_gravity) e.gravitational -= top.piston.mass_kg * s.gravity.z * top.z;
+  }
   const EnergyLedger& l = sim.ledger();
   for (double v : l.normal_damping_work) e.damping_work += v;
   for (double v : l.tangential_work) e.tangential_work += v;

@@ -12,7 +12,7 @@ struct EnergyBudget {
   double rotational = 0;       // sum 1/2 I w^2 [J]
   double elastic = 0;          // Hertz, sum 2/5 k_n xi^(5/2), pairs and walls [J]
   double cohesive = 0;         // cohesion potential (negative) [J]
-  double gravitational = 0;    // -sum m g.x (unwrapped x) [J]
+  double gravitational = 0;    // -sum m g.x (unwrapped x), and the piston's if it feels gravity [J]
   double piston = 0;           // 1/2 M v^2 + P A z of a pressure-driven top wall [J]
   double spring = 0;           // stored in tangential springs, sum 1/2 k_t |s|^2 [J] (part of the work below)
   double damping_work = 0;     // work of the normal dashpots [J], <= 0

@@ -1,0 +1,525 @@
+#include "column/protocol.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "common/errors.hpp"
+#include "dem_core/laws/hertz_normal.hpp"
+#include "dem_core/packing.hpp"
+#include "dem_core/probes/energy.hpp"
+#include "dem_core/probes/packing.hpp"
+#include "dem_core/probes/slice_energy.hpp"
+#include "dem_core/probes/stress.hpp"
+#include "dem_core/timestep.hpp"
+
+namespace regoseis::column {
+
+using namespace dem;
+
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::settle: return "settle";
+    case Phase::ramp: return "gravity ramp";
+    case Phase::decompress: return "decompress";
+    case Phase::relax: return "relax";
+    case Phase::wait: return "wait";
+    case Phase::record: return "record";
+    case Phase::done: return "done";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double mean_cube_diameter(const PackingSpec& p) {
+  // E[d^3] for d uniform in [a, b]: (b^4 - a^4) / (4 (b - a)).
+  const double a = p.diameter_min_m, b = p.diameter_max_m;
+  return b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
+}
+
+double mean_diameter(const ColumnScene& s) {
+  return s.packing.kind == PackingKind::rcp ? 0.5 * (s.packing.diameter_min_m + s.packing.diameter_max_m)
+                                            : s.packing.diameter_m;
+}
+
+/// Wave speed of an HCP crystal of diameter d under vertical stress P, from
+/// its Hertz contacts: a grain carries P (sqrt(3)/2) d^2 on three contacts at
+/// cos(theta) = sqrt(2/3); k_eff = (3/2) k_n xi^(1/2); c = d sqrt(k_eff / m).
+/// An estimate for sizing dampers, not a result.
+double crystal_wave_speed(const Material& m, double d, double pressure) {
+  const double r = 0.5 * d;
+  const double kn = HertzNormal::stiffness(m.effective_modulus_pa(), 0.5 * r);
+  const double f = pressure * std::sqrt(3.0) / 2 * d * d / (3 * std::sqrt(2.0 / 3.0));
+  const double xi = std::cbrt((f / kn) * (f / kn));
+  return d * std::sqrt(1.5 * kn * std::sqrt(xi) / sphere_mass(r, m.density_kg_m3));
+}
+
+/// The time step in quiet phases, from the state: a fraction of the collision
+/// time of the two smallest grains at the larger of the fastest relative speed
+/// of listed pairs and wall contacts, and the speed whose collision would reach
+/// the largest overlap present (timestep.hpp). Changes are bounded: at most
+/// x1.25 up per update, any amount down.
+class QuietStepper {
+ public:
+  QuietStepper(const ColumnScene& scene, const ParticleStore& p) : scene_(scene) {
+    r_min_ = *std::min_element(p.radius.begin(), p.radius.end());
+    m_min_ = sphere_mass(r_min_, scene.material.density_kg_m3);
+    kn_min_ = HertzNormal::stiffness(scene.material.effective_modulus_pa(), 0.5 * r_min_);
+    floor_ = automatic_time_step(p, scene.material, 10.0, scene.numerics.time_step_fraction).time_step_s;
+    ceiling_ = 10 * rayleigh_time(r_min_, scene.material);
+  }
+  double choose(const Simulation& sim, double previous) const {
+    // The fastest approach that can happen before the next check: relative
+    // speeds of listed pairs (touching or within the skin) and of wall
+    // candidates against their wall. A column falling as a block moves fast
+    // but collides slowly.
+    const ParticleStore& p = sim.particles();
+    const NeighborList& nl = sim.neighbors();
+    double v2 = 0;
+    for (std::size_t q = 0; q < nl.pairs(); ++q) {
+      const std::size_t i = nl.row[q], j = nl.partner[q];
+      const double dx = p.vx[i] - p.vx[j], dy = p.vy[i] - p.vy[j], dz = p.vz[i] - p.vz[j];
+      v2 = std::max(v2, dx * dx + dy * dy + dz * dz);
+    }
+    for (std::int32_t i : nl.bottom_candidates) v2 = std::max(v2, p.vz[i] * p.vz[i]);
+    for (std::int32_t i : nl.top_candidates) v2 = std::max(v2, (p.vz[i] - sim.top_wall().v) * (p.vz[i] - sim.top_wall().v));
+    double xi = 0;
+    for (double o : sim.forces().overlap) xi = std::max(xi, o);
+    for (const auto& w : sim.forces().walls)
+      for (double o : w.overlap) xi = std::max(xi, o);
+    const double v = std::max({std::sqrt(v2), speed_for_overlap(0.5 * m_min_, kn_min_, xi), 1e-9});
+    double dt = scene_.numerics.quiet_time_step_fraction *
+                hertz_collision_time(0.5 * m_min_, 0.5 * r_min_, scene_.material.effective_modulus_pa(), v);
+    dt = std::clamp(dt, floor_, ceiling_);
+    if (previous > 0) dt = std::min(dt, 1.25 * previous);
+    return dt;
+  }
+
+ private:
+  const ColumnScene& scene_;
+  double r_min_ = 0, m_min_ = 0, kn_min_ = 0, floor_ = 0, ceiling_ = 0;
+};
+
+struct PhaseRunner {
+  Simulation& sim;
+  const ColumnScene& scene;
+  const ProgressCallback& progress;
+  Clock::time_point start;
+  QuietStepper stepper;
+
+  /// Advances `duration` of simulated time in quiet steps, calling `each` (with
+  /// the phase time) every `check_every` steps; stops early when it returns true.
+  template <class Each>
+  double run(Phase phase, double duration, Each&& each, int check_every = 50) {
+    const double t0 = sim.time();
+    double dt = sim.settings().time_step_s;
+    int count = 0;
+    auto last_report = Clock::now();
+    while (sim.time() - t0 < duration) {
+      if (count % 20 == 0 && scene.numerics.adaptive_quiet_steps) {
+        dt = stepper.choose(sim, dt);
+        sim.set_time_step(std::min(dt, std::max(duration - (sim.time() - t0), 1e-12)));
+      }
+      sim.step();
+      ++count;
+      if (count % check_every == 0 && each(sim.time() - t0)) break;
+      if (progress && Clock::now() - last_report > std::chrono::milliseconds(200)) {
+        progress(Progress{phase, sim.time() - t0, duration, sim.step_count(), sim.settings().time_step_s,
+                          seconds_since(start)});
+        last_report = Clock::now();
+      }
+    }
+    return sim.time() - t0;
+  }
+};
+
+double total_mass(const ParticleStore& p) {
+  double m = 0;
+  for (double v : p.mass) m += v;
+  return m;
+}
+
+}  // namespace
+
+InitialColumn build_initial_column(const ColumnScene& scene) {
+  scene.validate();
+  const PackingSpec& p = scene.packing;
+  const double rho = scene.material.density_kg_m3;
+  InitialColumn c;
+  if (p.kind == PackingKind::hcp) {
+    // Exactly touching lattice, bottom layer on the bottom wall.
+    HcpLattice h = hcp_lattice(p.sites_x, p.sites_y, p.layers, p.diameter_m, p.diameter_m, 0.0, rho);
+    c.grains = std::move(h.grains);
+    c.lx = h.lx;
+    c.ly = h.ly;
+    c.top_z = h.top_z;
+  } else {
+    // Size a square cell so that the settled column stands about the target
+    // height, then pack the grains at random, a little looser (0.58), in a taller box.
+    const double volume = p.grains * std::numbers::pi / 6 * mean_cube_diameter(p);
+    const double area = volume / (p.settled_packing_fraction * p.target_height_m);
+    c.lx = c.ly = std::sqrt(area);
+    const double reach = 3 * (p.diameter_max_m + scene.numerics.skin_m);
+    if (c.lx < reach)
+      throw ConfigError("packing.grains", "enough grains for a periodic cell at least " + format_value(reach) +
+                                              " m wide at the target height (three neighbour cells)",
+                        std::to_string(p.grains) + " grains give a cell of " + format_value(c.lx) + " m");
+    const double start_fraction = std::min(0.58, p.settled_packing_fraction - 0.02);
+    c.top_z = volume / (area * start_fraction);
+    Rng rng(p.seed);
+    c.grains = relaxed_random_packing(p.grains, p.diameter_min_m, p.diameter_max_m, c.lx, c.ly, 0.0, c.top_z,
+                                      rho, 1e-3, rng);
+  }
+  return c;
+}
+
+PistonChoice choose_piston(const ColumnScene& scene, const InitialColumn& column) {
+  PistonChoice c;
+  const double d = mean_diameter(scene);
+  const double m_col = total_mass(column.grains);
+  const double height = column.top_z;
+  c.mass_kg = scene.protocol.piston_mass_kg > 0 ? scene.protocol.piston_mass_kg : m_col * d / height;
+  c.wave_speed_m_s = crystal_wave_speed(scene.material, d, scene.protocol.overburden_pa);
+  // The column as a bar fixed at the bottom with the piston on top: stiffness
+  // A rho c^2 / H = m_col c^2 / H^2, effective mass M + m_col/3; critical damping
+  // 2 sqrt(K M_eff). Its quarter-wave frequency pi c / (2 H) sets the drag.
+  const double k_col = m_col * c.wave_speed_m_s * c.wave_speed_m_s / (height * height);
+  c.damping_n_s_m = 2 * std::sqrt(k_col * (c.mass_kg + m_col / 3));
+  c.lowest_mode_rad_s = std::numbers::pi * c.wave_speed_m_s / (2 * height);
+  return c;
+}
+
+PackingReport report_packing(const Simulation& sim, const ColumnScene& scene) {
+  PackingReport r;
+  const PackingState ps = PackingProbe::sample(sim);
+  const Domain& d = sim.domain();
+  r.coordination = ps.coordination;
+  r.coordination_nonrattler = ps.coordination_nonrattler;
+  r.rattler_fraction = ps.rattler_fraction;
+  r.packing_fraction = ps.packing_fraction;
+  r.height_m = ps.height_m;
+  r.top_pressure_pa = ps.top_force_n / d.area();
+  r.bottom_pressure_pa = ps.bottom_force_n / d.area();
+  r.max_overlap_ratio = ps.max_overlap_ratio;
+  r.kinetic_energy_j = EnergyProbe::sample(sim).kinetic;
+  r.piston_speed_m_s = std::fabs(sim.top_wall().v);
+  const SliceGrid grid = make_slices(d.bottom_z, sim.top_wall().z, scene.probes.slice_thickness_m);
+  const auto stress = StressProbe::slices(sim, grid);
+  for (int k = 0; k < grid.count; ++k) {
+    r.slice_centre_m.push_back(grid.centre(k));
+    r.slice_vertical_stress_pa.push_back(stress[k].zz());
+  }
+  const ProtocolSpec& pr = scene.protocol;
+  const double p = pr.overburden_pa, area = d.area();
+  const bool quiet = r.kinetic_energy_j < pr.steady_kinetic_fraction * p * area * r.height_m;
+  const bool piston_still = r.piston_speed_m_s < pr.steady_piston_speed_m_s;
+  const bool walls_agree = std::fabs(r.top_pressure_pa - r.bottom_pressure_pa) < pr.steady_wall_force_tolerance * p;
+  r.jammed = r.coordination > pr.steady_min_coordination;
+  r.steady = quiet && piston_still && walls_agree && r.jammed;
+  std::ostringstream why;
+  if (!quiet) why << "kinetic energy " << format_value(r.kinetic_energy_j) << " J above the steady limit; ";
+  if (!piston_still) why << "piston moving at " << format_value(r.piston_speed_m_s) << " m/s; ";
+  if (!walls_agree)
+    why << "wall pressures differ (top " << format_value(r.top_pressure_pa) << " Pa, bottom "
+        << format_value(r.bottom_pressure_pa) << " Pa); ";
+  if (!r.jammed)
+    why << "not jammed: mean coordination " << format_value(r.coordination) << " (needs > "
+        << format_value(pr.steady_min_coordination) << "); ";
+  r.diagnosis = why.str();
+  if (!r.diagnosis.empty()) r.diagnosis.resize(r.diagnosis.size() - 2);
+  return r;
+}
+
+namespace {
+
+/// The column's slow modes, measured from its contacts: the affine (Voigt)
+/// constrained modulus C = (1/V) sum k l^2 n_z^4 over touching pairs, with
+/// k = (3/2) k_n xi^(1/2) the contact stiffness, l the branch length and n_z the
+/// normal's vertical component (Walton 1987, the effective-medium estimate);
+/// then the wave speed c = sqrt(C / rho_bulk), the quarter-wave mode
+/// pi c / (2 H), the piston's critical damping on the column
+/// 2 sqrt(K (M + m_col/3)) with K = A C / H, and the transit time H / c. A
+/// crystal formula overestimates a random packing's stiffness many times over;
+/// these follow the packing as it is.
+struct ColumnModes {
+  double lowest_rad_s, piston_critical_n_s_m, transit_s;
+};
+
+ColumnModes measured_modes(const Simulation& sim, double m_col, double m_piston) {
+  const ParticleStore& p = sim.particles();
+  const NeighborList& nl = sim.neighbors();
+  const ContactForces& f = sim.forces();
+  const Domain& d = sim.domain();
+  const double height = sim.top_wall().z - d.bottom_z, volume = d.area() * height;
+  double c_zzzz = 0;
+  for (std::size_t i = 0; i + 1 < nl.offsets.size(); ++i)
+    for (std::int32_t q = nl.offsets[i]; q < nl.offsets[i + 1]; ++q) {
+      const double xi = f.overlap[q];
+      if (!(xi > 0)) continue;
+      const std::int32_t j = nl.partner[q];
+      const double l = p.radius[i] + p.radius[j] - xi, nz = (p.z[i] - p.z[j]) / l;
+      c_zzzz += 1.5 * nl.k_n[q] * std::sqrt(xi) * l * l * nz * nz * nz * nz;
+    }
+  c_zzzz /= volume;
+  const double rho = m_col / volume;
+  const double c = std::sqrt(std::max(c_zzzz, 1e-12) / rho);
+  const double k_col = d.area() * c_zzzz / height;
+  return {std::numbers::pi * c / (2 * height), 2 * std::sqrt(k_col * (m_piston + m_col / 3)), height / c};
+}
+
+}  // namespace
+
+SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& progress) {
+  const auto start = Clock::now();
+  InitialColumn column = build_initial_column(scene);
+  const PistonChoice piston = choose_piston(scene, column);
+  const ProtocolSpec& pr = scene.protocol;
+  const double area = column.lx * column.ly;
+
+  SimulationSettings s;
+  s.contact = scene.contact_model(scene.contact.settle_restitution, false);
+  s.domain.lx = column.lx;
+  s.domain.ly = column.ly;
+  s.domain.bottom_z = 0;
+  s.domain.top.mode = TopWallMode::piston;
+  s.domain.top.z = column.top_z;
+  // While settling the piston is a lid that falls with the grains (it feels
+  // gravity and is not damped: a damped lid could not follow a compacting
+  // random column down, and at low P the pressure alone would move it far too
+  // slowly).
+  s.domain.top.piston = Piston{pr.overburden_pa, piston.mass_kg, 0.0, true};
+  s.neighbors.skin_m = scene.numerics.skin_m;
+  s.gravity = Vec3{0, 0, -pr.gravity_m_s2};
+  // A light drag under gravity: the e = 0.1 contacts do most of the damping; a
+  // drag tuned to the column's stiffness would freeze grains mid-fall (terminal
+  // speed g/c) and leave the column loose.
+  s.background_damping = pr.settle_drag_per_s;
+  s.time_step_s = automatic_time_step(column.grains, scene.material, 1.0, scene.numerics.time_step_fraction).time_step_s;
+  Simulation sim(s, column.grains);
+  PhaseRunner runner{sim, scene, progress, start, QuietStepper(scene, sim.particles())};
+  SettledColumn out;
+  auto phase_done = [&, t = sim.time(), n = sim.step_count(), w = Clock::now()](Phase ph) mutable {
+    const PackingReport r = report_packing(sim, scene);
+    out.phases.push_back(PhaseStats{ph, sim.time() - t, sim.step_count() - n, seconds_since(w), r.kinetic_energy_j,
+                                    r.coordination, r.top_pressure_pa, r.bottom_pressure_pa});
+    t = sim.time();
+    n = sim.step_count();
+    w = Clock::now();
+  };
+  auto set_piston = [&](double pressure, double damping, bool weight) {
+    Piston pp = sim.top_wall().piston;
+    pp.pressure_pa = pressure;
+    pp.damping_n_s_m = damping;
+    pp.feels_gravity = weight;
+    sim.set_piston(pp);
+  };
+
+  const double m_col = total_mass(sim.particles());
+  const double g = pr.gravity_m_s2;
+  // 1. Settle under gravity beneath the piston: at least settle_time_s, then on
+  // until the grains are quiet (kinetic energy below 1e-8 of the column's weight
+  // times its height), up to eight times settle_time_s.
+  runner.run(Phase::settle, pr.settle_time_s, [](double) { return false; });
+  const double quiet = 1e-8 * m_col * std::max(g, 1.0) * column.top_z;
+  const double chunk = std::max(0.02, 0.25 * pr.settle_time_s);
+  for (int extra = 0; extra < 28 && EnergyProbe::sample(sim).kinetic > quiet; ++extra)
+    runner.run(Phase::settle, chunk, [](double) { return false; });
+  phase_done(Phase::settle);
+
+  // 2. Hand gravity's load over to the piston: gravity (on the grains and the
+  // piston) ramps to zero while the piston pressure rises by the mean load it
+  // carried, (m_col/2 + M) g / A. The column stays loaded; only the gradient
+  // goes. Releasing gravity instead lets the stored compression out at once,
+  // and at low P the column then flies apart (coordination ~0, as seen in LAMMPS).
+  const double handover = (0.5 * m_col + piston.mass_kg) * g / area;
+  const double p_mid = pr.overburden_pa + handover;
+  // The modes change slowly: measure them every 200 steps, not at every update.
+  ColumnModes modes = measured_modes(sim, m_col, piston.mass_kg);
+  std::int64_t modes_step = sim.step_count();
+  auto current_modes = [&] {
+    if (sim.step_count() - modes_step >= 200) {
+      modes = measured_modes(sim, m_col, piston.mass_kg);
+      modes_step = sim.step_count();
+    }
+    return modes;
+  };
+  auto dissipation = [&](double pressure, bool weight) {
+    const ColumnModes m = current_modes();
+    sim.set_background_damping(pr.drag_mode_fraction * m.lowest_rad_s);
+    set_piston(pressure, pr.piston_damping_fraction * m.piston_critical_n_s_m, weight);
+  };
+  if (pr.gravity_ramp_s > 0 && g > 0) {
+    const double t0 = sim.time();
+    runner.run(
+        Phase::ramp, pr.gravity_ramp_s,
+        [&](double) {
+          const double f = std::min(1.0, (sim.time() - t0) / pr.gravity_ramp_s);
+          sim.set_gravity(Vec3{0, 0, -g * (1 - f)});
+          dissipation(pr.overburden_pa + f * handover, true);
+          return false;
+        },
+        10);
+  }
+  sim.set_gravity(Vec3{0, 0, 0});
+  dissipation(p_mid, false);
+  phase_done(Phase::ramp);
+
+  // 3. Bring the pressure down to P: ln P falls at one e-fold per
+  // pressure_ramp_transits column transit times at the current pressure, so the
+  // column follows quasi-statically however low P is.
+  double p_now = p_mid;
+  if (p_mid > pr.overburden_pa * 1.0001) {
+    double last = sim.time();
+    runner.run(
+        Phase::decompress, 1e9,
+        [&](double) {
+          const double elapsed = sim.time() - last;
+          last = sim.time();
+          const double tau = pr.pressure_ramp_transits * current_modes().transit_s;
+          p_now = std::max(pr.overburden_pa, p_now * std::exp(-elapsed / tau));
+          dissipation(p_now, false);
+          return p_now <= pr.overburden_pa;
+        },
+        10);
+  }
+  dissipation(pr.overburden_pa, false);
+  phase_done(Phase::decompress);
+
+  // 4. Relax at P until steady and jammed (three checks in a row), or give up
+  // after relax_max_s and say so.
+  int steady_checks = 0;
+  const ColumnModes at_p = measured_modes(sim, m_col, piston.mass_kg);
+  const double check_interval = std::max(5e-4, at_p.transit_s);
+  double next_check = 0;
+  auto until_steady = [&](double t) {
+    if (t < next_check) return false;
+    next_check = t + check_interval;
+    steady_checks = report_packing(sim, scene).steady ? steady_checks + 1 : 0;
+    return steady_checks >= 3;
+  };
+  runner.run(Phase::relax, pr.relax_max_s, until_steady);
+  phase_done(Phase::relax);
+
+  // 5. Drag off, the wave's restitution, wait. The piston keeps its damping: it
+  // stands for the overburden above the column. (A random column near its
+  // isostatic limit may creep in the wait at the lowest pressures, the drag no
+  // longer holding it: the report before the kick says so.)
+  sim.set_background_damping(0.0);
+  sim.set_contact_model(scene.contact_model(scene.contact.wave_restitution, false));
+  runner.run(Phase::wait, pr.wait_s, [](double) { return false; });
+  phase_done(Phase::wait);
+
+  out.settings = sim.settings();
+  out.state = sim.state();
+  out.report = report_packing(sim, scene);
+  out.settle_wall_time_s = seconds_since(start);
+  out.settle_steps = sim.step_count();
+  out.piston_mass_kg = piston.mass_kg;
+  out.piston_damping_n_s_m = at_p.piston_critical_n_s_m;
+  return out;
+}
+
+WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, const ProgressCallback& progress) {
+  const auto start = Clock::now();
+  const ProtocolSpec& pr = scene.protocol;
+  Simulation sim(settled.settings, settled.state);
+  sim.set_contact_model(scene.contact_model(scene.contact.wave_restitution, true));
+
+  // The step: the collision time at the kick speed plus the static overlaps'
+  // equivalent speed, never above the Rayleigh time; or the scene's override
+  // (checked against the stability bound). Then rounded so that the probe
+  // interval is a whole number of steps.
+  const ParticleStore& p0 = sim.particles();
+  double xi = 0;
+  for (double o : sim.forces().overlap) xi = std::max(xi, o);
+  const double r_min = sim.smallest_radius();
+  const double kn_min = HertzNormal::stiffness(scene.material.effective_modulus_pa(), 0.5 * r_min);
+  const double v_static = speed_for_overlap(0.5 * sphere_mass(r_min, scene.material.density_kg_m3), kn_min, xi);
+  const TimeStepChoice choice =
+      automatic_time_step(p0, scene.material, pr.kick_speed_m_s + v_static, scene.numerics.time_step_fraction);
+  double dt = choice.time_step_s;
+  if (scene.numerics.time_step_s) {
+    check_time_step(*scene.numerics.time_step_s, choice);
+    dt = *scene.numerics.time_step_s;
+  }
+  const long per_sample = std::max(1L, static_cast<long>(std::ceil(pr.sample_interval_s / dt - 1e-9)));
+  dt = pr.sample_interval_s / static_cast<double>(per_sample);
+  sim.set_time_step(dt);
+
+  // The kick: every grain whose centre lies within kick_depth_radii of its own
+  // radii of the piston moves down at the kick speed.
+  WaveRecord rec;
+  {
+    const ParticleStore& p = sim.particles();
+    const double top = sim.top_wall().z;
+    double zsum = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (top - p.z[i] < pr.kick_depth_radii * p.radius[i]) {
+        const double before = 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+        sim.add_velocity({static_cast<std::int32_t>(i)}, Vec3{-p.vx[i], -p.vy[i], -pr.kick_speed_m_s - p.vz[i]});
+        rec.kick_energy_j += 0.5 * p.mass[i] * pr.kick_speed_m_s * pr.kick_speed_m_s - before;
+        zsum += p.z[i];
+        ++rec.kicked_grains;
+      }
+    }
+    if (rec.kicked_grains == 0)
+      throw SimulationError("no grain lies within " + format_value(pr.kick_depth_radii) + " radii of the piston",
+                            sim.step_count(), {}, "Check protocol.kick_depth_radii and that the column is settled");
+    rec.kick_height_m = zsum / rec.kicked_grains;
+  }
+
+  const SliceGrid grid = make_slices(sim.domain().bottom_z, sim.top_wall().z, scene.probes.slice_thickness_m);
+  const SliceEnergyProbe energy{grid};
+  rec.slices = grid.count;
+  for (int k = 0; k < grid.count; ++k) rec.slice_centre_m.push_back(grid.centre(k));
+  const EnergyBudget b0 = EnergyProbe::sample(sim);
+  const double work0 = b0.work(), mech0 = b0.mechanical();
+  // Dissipated: by the dashpots (grains and piston) and by friction (tangential
+  // work not stored in the springs).
+  auto dissipated = [](const EnergyBudget& b) {
+    return -(b.damping_work + b.tangential_work + b.piston_damping_work + b.background_work) - b.spring;
+  };
+  const double diss0 = dissipated(b0);
+
+  auto sample = [&] {
+    rec.time_s.push_back(static_cast<double>(rec.time_s.size()) * pr.sample_interval_s);
+    const auto e = energy.sample(sim.particles());
+    rec.slice_energy_j.insert(rec.slice_energy_j.end(), e.begin(), e.end());
+    if (scene.probes.stress) {
+      const StressTensor c = StressProbe::container(sim);
+      rec.container_stress_pa.insert(rec.container_stress_pa.end(), c.s.begin(), c.s.end());
+      rec.container_pressure_pa.push_back(c.pressure());
+      const auto pr3 = c.principal();
+      rec.principal_stress_pa.insert(rec.principal_stress_pa.end(), pr3.begin(), pr3.end());
+      for (const auto& t : StressProbe::slices(sim, grid)) rec.slice_vertical_stress_pa.push_back(t.zz());
+    }
+    rec.piston_force_n.push_back(sim.top_wall().grain_force_n);
+    const EnergyBudget b = EnergyProbe::sample(sim);
+    rec.dissipated_j.push_back(dissipated(b) - diss0);
+    rec.budget_residual_j.push_back((b.mechanical() - mech0) - (b.work() - work0));
+  };
+  sample();
+  const long samples = std::lround(pr.record_s / pr.sample_interval_s);
+  auto last_report = Clock::now();
+  for (long k = 0; k < samples; ++k) {
+    sim.run(per_sample);
+    sample();
+    if (progress && Clock::now() - last_report > std::chrono::milliseconds(200)) {
+      progress(Progress{Phase::record, rec.time_s.back(), pr.record_s, sim.step_count(), dt, seconds_since(start)});
+      last_report = Clock::now();
+    }
+  }
+  rec.time_step_s = dt;
+  rec.steps = samples * per_sample;
+  rec.wall_time_s = seconds_since(start);
+  return rec;
+}
+
+}  // namespace regoseis::column

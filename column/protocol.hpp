@@ -1,0 +1,128 @@
+// The seismic column protocol (SPEC section 2): generate the packing, settle it
+// under gravity beneath a pressure-controlled piston, ramp gravity away, relax at
+// the overburden P until the network is steady and jammed, wait, kick the top
+// grains, and record slice kinetic energies and stresses on the study's clock.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "column/scene.hpp"
+#include "dem_core/simulation.hpp"
+
+namespace regoseis::column {
+
+enum class Phase { settle, ramp, decompress, relax, wait, record, done };
+const char* phase_name(Phase p);
+
+/// Progress of a long phase, for a progress line (cli decides how to show it).
+struct Progress {
+  Phase phase;
+  double phase_time_s;      // simulated time into the phase
+  double phase_length_s;    // expected length (the maximum, for open-ended phases)
+  std::int64_t steps;       // steps so far in the run
+  double time_step_s;
+  double wall_time_s;       // since the protocol started
+};
+using ProgressCallback = std::function<void(const Progress&)>;
+
+/// The state of the granular network before the kick (the checks that the
+/// column is jammed and at its set pressure).
+struct PackingReport {
+  double coordination = 0;             // mean grain-grain contacts per grain
+  double coordination_nonrattler = 0;  // over grains with >= 2 contacts
+  double rattler_fraction = 0;
+  double packing_fraction = 0;
+  double height_m = 0;                 // bottom to piston face
+  double top_pressure_pa = 0;          // force on the piston / area
+  double bottom_pressure_pa = 0;       // force on the bottom wall / area
+  double max_overlap_ratio = 0;        // largest xi / min(R_i, R_j)
+  double kinetic_energy_j = 0;
+  double piston_speed_m_s = 0;
+  std::vector<double> slice_centre_m;        // bottom first
+  std::vector<double> slice_vertical_stress_pa;  // sigma_zz per slice
+  bool steady = false;   // every steady-state criterion held
+  bool jammed = false;   // coordination above the scene's minimum
+  std::string diagnosis; // in words, when not steady or not jammed
+};
+
+/// Time spent in one phase.
+struct PhaseStats {
+  Phase phase;
+  double simulated_s = 0;
+  std::int64_t steps = 0;
+  double wall_s = 0;
+  // The network at the end of the phase:
+  double kinetic_energy_j = 0;
+  double coordination = 0;
+  double top_pressure_pa = 0, bottom_pressure_pa = 0;
+};
+
+/// The column after settling, relaxing and waiting: what the packing cache
+/// stores. The wave phase always starts from this value, so a cached and a fresh
+/// packing give bit-identical waves.
+struct SettledColumn {
+  dem::SimulationSettings settings;  // as at the end of the wait
+  dem::SimulationState state;
+  PackingReport report;
+  double settle_wall_time_s = 0;     // how long settling took (0 when loaded)
+  std::int64_t settle_steps = 0;
+  double piston_mass_kg = 0;
+  double piston_damping_n_s_m = 0;   // critical damping at P (the piston gets a fraction)
+  std::vector<PhaseStats> phases;
+};
+
+/// The recorded wave: samples on the probe clock from the kick (t = 0).
+struct WaveRecord {
+  std::vector<double> time_s;                     // sample times after the kick
+  int slices = 0;
+  std::vector<double> slice_centre_m;             // bottom first
+  std::vector<double> slice_energy_j;             // samples x slices, row-major
+  std::vector<double> container_stress_pa;        // samples x 9 (sigma, row-major)
+  std::vector<double> container_pressure_pa;      // trace/3 per sample
+  std::vector<double> principal_stress_pa;        // samples x 3, largest first
+  std::vector<double> slice_vertical_stress_pa;   // samples x slices
+  std::vector<double> piston_force_n;             // per sample
+  std::vector<double> dissipated_j;               // damping + friction since the kick, per sample
+  std::vector<double> budget_residual_j;          // E_mech - E_mech(kick) - work since the kick
+  double kick_energy_j = 0;                       // kinetic energy given by the kick
+  int kicked_grains = 0;
+  double kick_height_m = 0;                       // mean height of the kicked grains' centres
+  double time_step_s = 0;
+  std::int64_t steps = 0;
+  double wall_time_s = 0;
+};
+
+/// Builds the initial packing and the periodic cell for a scene (no settling).
+struct InitialColumn {
+  dem::ParticleStore grains;
+  double lx = 0, ly = 0;
+  double top_z = 0;   // the piston starts here
+};
+InitialColumn build_initial_column(const ColumnScene& scene);
+
+/// Settles, relaxes and waits (phases settle..wait). Throws SimulationError when
+/// the numerics fail.
+SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& progress = {});
+
+/// Kicks and records (phase record), starting from a settled column.
+WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, const ProgressCallback& progress = {});
+
+/// A report on the network of a simulation now.
+PackingReport report_packing(const dem::Simulation& sim, const ColumnScene& scene);
+
+/// The piston's mass and damping for a scene: a mass of one layer of grains
+/// (or the scene's), and about critical damping of the piston on the column's
+/// lowest mode at pressure P (a wave speed estimated from Hertz contacts in a
+/// crystal at P).
+struct PistonChoice {
+  double mass_kg = 0;
+  double damping_n_s_m = 0;
+  double wave_speed_m_s = 0;       // the estimate used
+  double lowest_mode_rad_s = 0;    // quarter-wave mode of the column
+};
+PistonChoice choose_piston(const ColumnScene& scene, const InitialColumn& column);
+
+}  // namespace regoseis::column

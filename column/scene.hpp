@@ -1,0 +1,119 @@
+// A column scene: everything one seismic column experiment needs (SPEC
+// section 2), as typed, unit-named fields. Parsed from TOML at the edge
+// (scene_file.hpp); the protocol and the core never see a key.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "dem_core/contact_model.hpp"
+#include "dem_core/material.hpp"
+
+namespace regoseis::column {
+
+enum class PackingKind { rcp, hcp };
+
+struct PackingSpec {
+  PackingKind kind = PackingKind::hcp;
+  // Random packing: grains with diameters uniform in [min, max], placed at
+  // random (overlap removal, packing.hpp) and settled; the periodic cell is
+  // square and sized so that the settled column stands about target_height_m.
+  int grains = 3120;
+  double diameter_min_m = 0.02;
+  double diameter_max_m = 0.03;
+  double target_height_m = 0.82;
+  double settled_packing_fraction = 0.60;  // used only to size the cell
+  std::uint64_t seed = 1;
+  // Crystal: sites_x x sites_y sites per (0001) layer, `layers` layers, ABAB.
+  int sites_x = 9;
+  int sites_y = 10;
+  int layers = 40;
+  double diameter_m = 0.025;
+};
+
+struct ContactSpec {
+  dem::TangentialModel tangential = dem::TangentialModel::mindlin;
+  double tangential_stiffness_n_m = 0;   // linear spring only
+  double tangential_damping_ratio = 0;   // gamma_t / gamma_n
+  double tensile_strength_pa = 0;        // Rumpf cohesion; 0 = cohesionless
+  double settle_restitution = 0.1;       // while settling and relaxing
+  double wave_restitution = 0.5;         // for the wait, the kick and the record
+};
+
+/// The protocol, in the study's order (column/protocol.hpp): settle under
+/// gravity beneath the piston; hand gravity's load over to the piston; bring the
+/// piston down to P in steps slower than the column responds; relax at P until
+/// steady; wait; kick; record.
+struct ProtocolSpec {
+  double overburden_pa = 100;         // P imposed by the piston [Pa]
+  double gravity_m_s2 = 9.81;         // while settling [m/s^2]
+  double settle_time_s = 0.25;        // minimum time under full gravity [s]
+  double gravity_ramp_s = 0.2;        // gravity to zero (its load to the piston) over this [s]
+  double pressure_ramp_transits = 20;  // e-folding time of the piston pressure, in column transits [-]
+  double relax_max_s = 2.0;           // give up (report unjammed) after this [s]
+  double wait_s = 0.5;                // after settling is finished, before the kick [s]
+  double kick_speed_m_s = 0.5;        // downward speed given to the top grains [m/s]
+  double kick_depth_radii = 1.5;      // grains within this many own radii of the piston
+  double record_s = 0.015;            // recorded after the kick [s]
+  double sample_interval_s = 5e-5;    // probe clock [s]
+  // Steady state (all must hold): kinetic energy per grain below
+  // steady_kinetic_j_per_grain... relative to P d^3; piston speed below
+  // steady_piston_speed_m_s; top and bottom wall forces within
+  // steady_wall_force_tolerance; mean coordination above steady_min_coordination.
+  double steady_kinetic_fraction = 1e-6;    // sum KE / (P A H) [-]
+  double steady_piston_speed_m_s = 1e-5;    // [m/s]
+  double steady_wall_force_tolerance = 0.02;  // |F_top - F_bottom| / (P A) [-]
+  double steady_min_coordination = 3.0;     // [-]
+  double piston_mass_kg = 0;                // 0: one layer of grains' mass
+  // Dissipation while relaxing (off for the wait):
+  double settle_drag_per_s = 10.0;          // background drag F = -c m v under gravity [1/s]
+  double drag_mode_fraction = 0.2;          // afterwards: c = this x the column's lowest mode frequency [-]
+  double piston_damping_fraction = 0.05;    // of the piston's critical damping on the column [-]
+};
+
+struct ProbeSpec {
+  double slice_thickness_m = 0.05;  // horizontal slices [m]
+  bool stress = true;               // container and slice stress tensors
+  bool snapshots = false;           // grain positions and velocities to HDF5 + XDMF
+  double snapshot_interval_s = 5e-4;
+};
+
+struct NumericsSpec {
+  double time_step_fraction = 0.02;         // of the collision time in dynamic phases
+  std::optional<double> time_step_s;        // override for the wave phase
+  // Of the collision time at the actual state, in quiet phases. A grain in a
+  // crystal has up to twelve contacts, so this must stay near the dynamic
+  // fraction: at 0.05 the piston and the top layer of the crystal chattered
+  // (a period-two oscillation) at 100 Pa; 0.02 is stable.
+  double quiet_time_step_fraction = 0.02;
+  bool adaptive_quiet_steps = true;         // follow overlaps and speeds while settling and waiting
+  double skin_m = 0.0025;                   // Verlet skin [m]
+};
+
+struct ColumnScene {
+  std::string name;         // the file's stem, e.g. "hcp"
+  std::string source_file;  // where it was read ("" when built in code)
+  std::string source_text;  // the file's text, for provenance
+  PackingSpec packing;
+  dem::Material material = dem::basalt();
+  ContactSpec contact;
+  ProtocolSpec protocol;
+  ProbeSpec probes;
+  NumericsSpec numerics;
+
+  /// Checks every field, naming it ("protocol.kick_speed_m_s") with its range
+  /// and unit. Also checks physical consistency: a kick faster than the grain
+  /// material's sound speed, a cell too narrow for the grains, more grains than fit.
+  void validate() const;
+
+  /// The contact model for a phase (restitution set; ledger on for the wave).
+  dem::ContactModel contact_model(double restitution, bool ledger) const;
+};
+
+/// The study's scenes: its crystal (9 x 10 x 40 = 3600 grains of 2.5 cm) and
+/// its random packing (3120 grains, 2-3 cm), basalt, at overburden P and kick v.
+ColumnScene study_hcp_scene(double overburden_pa, double kick_speed_m_s);
+ColumnScene study_rcp_scene(double overburden_pa, double kick_speed_m_s);
+
+}  // namespace regoseis::column

@@ -1,0 +1,134 @@
+#include "column/scene_file.hpp"
+
+#include <filesystem>
+
+#include "common/errors.hpp"
+
+namespace regoseis::column {
+
+using io::Bounds;
+
+ColumnScene read_scene(const std::string& path) { return parse_scene(io::TomlDocument::parse_file(path)); }
+
+ColumnScene parse_scene(const io::TomlDocument& doc) {
+  ColumnScene s;
+  s.source_file = doc.path();
+  s.source_text = doc.text();
+  s.name = std::filesystem::path(doc.path()).stem().string();
+  io::TomlTable root = doc.root();
+  try {
+    s.name = root.string_or("name", s.name);
+
+    io::TomlTable pk = root.table("packing");
+    PackingSpec& p = s.packing;
+    p.kind = pk.choice("kind", {"rcp", "hcp"}) == "rcp" ? PackingKind::rcp : PackingKind::hcp;
+    if (p.kind == PackingKind::rcp) {
+      p.grains = static_cast<int>(pk.integer("grains", 20, 10'000'000));
+      p.diameter_min_m = pk.number("diameter_min_m", io::positive("m"));
+      p.diameter_max_m = pk.number("diameter_max_m", io::positive("m"));
+      p.target_height_m = pk.number_or("target_height_m", p.target_height_m, io::positive("m"));
+      p.settled_packing_fraction =
+          pk.number_or("settled_packing_fraction", p.settled_packing_fraction, io::open(0.3, 0.75, "-"));
+      p.seed = static_cast<std::uint64_t>(pk.integer_or("seed", 1, 0, INT64_MAX));
+      pk.allow({"sites_x", "sites_y", "layers", "diameter_m"});
+      for (const char* k : {"sites_x", "sites_y", "layers", "diameter_m"})
+        if (pk.has(k)) throw pk.error(k, "no crystal keys in an rcp packing", "a crystal key");
+    } else {
+      p.sites_x = static_cast<int>(pk.integer("sites_x", 1, 10000));
+      p.sites_y = static_cast<int>(pk.integer("sites_y", 2, 10000));
+      p.layers = static_cast<int>(pk.integer("layers", 2, 100000));
+      p.diameter_m = pk.number("diameter_m", io::positive("m"));
+      pk.allow({"grains", "diameter_min_m", "diameter_max_m", "target_height_m", "settled_packing_fraction", "seed"});
+      for (const char* k : {"grains", "diameter_min_m", "diameter_max_m", "target_height_m", "seed"})
+        if (pk.has(k)) throw pk.error(k, "no random-packing keys in an hcp packing", "a random-packing key");
+    }
+    pk.finish();
+
+    io::TomlTable mt = root.table("material");
+    s.material.density_kg_m3 = mt.number("density_kg_m3", io::positive("kg/m^3"));
+    s.material.youngs_modulus_pa = mt.number("youngs_modulus_pa", io::positive("Pa"));
+    s.material.poisson_ratio = mt.number("poisson_ratio", io::open(-1.0, 0.5, "-"));
+    s.material.friction_coefficient = mt.number("friction_coefficient", io::non_negative("-"));
+    mt.finish();
+
+    io::TomlTable ef = root.table("effects");
+    const bool gravity = ef.boolean("gravity_during_settling");
+    const bool friction = ef.boolean("friction");
+    const bool cohesion = ef.boolean("cohesion");
+    s.probes.stress = ef.boolean("stress_probe");
+    s.probes.snapshots = ef.boolean_or("snapshots", false);
+    ef.finish();
+
+    io::TomlTable ct = root.table("contact");
+    ContactSpec& c = s.contact;
+    const std::string law = ct.choice_or("tangential", "mindlin", {"mindlin", "linear"});
+    c.tangential = !friction ? dem::TangentialModel::none
+                             : (law == "linear" ? dem::TangentialModel::linear : dem::TangentialModel::mindlin);
+    if (friction && law == "linear") c.tangential_stiffness_n_m = ct.number("tangential_stiffness_n_m", io::positive("N/m"));
+    else ct.allow({"tangential_stiffness_n_m"});
+    c.tangential_damping_ratio = ct.number_or("tangential_damping_ratio", 0.0, io::non_negative("-"));
+    c.tensile_strength_pa = ct.number_or("tensile_strength_pa", 0.0, io::closed(0, 1000, "Pa"));
+    if (cohesion && !(c.tensile_strength_pa > 0))
+      throw ct.error("tensile_strength_pa", "a tensile strength in (0, 1000] Pa when effects.cohesion is true",
+                     format_value(c.tensile_strength_pa));
+    if (!cohesion && c.tensile_strength_pa > 0)
+      throw ct.error("tensile_strength_pa", "0 (or effects.cohesion = true)", format_value(c.tensile_strength_pa));
+    c.settle_restitution = ct.number("settle_restitution", io::half_open(0, 1, "-"));
+    c.wave_restitution = ct.number("wave_restitution", io::half_open(0, 1, "-"));
+    ct.finish();
+
+    io::TomlTable pr = root.table("protocol");
+    ProtocolSpec& q = s.protocol;
+    q.overburden_pa = pr.number("overburden_pa", io::positive("Pa"));
+    q.kick_speed_m_s = pr.number("kick_speed_m_s", io::positive("m/s"));
+    q.gravity_m_s2 = gravity ? pr.number_or("gravity_m_s2", q.gravity_m_s2, io::positive("m/s^2")) : 0.0;
+    if (!gravity) pr.allow({"gravity_m_s2"});
+    q.settle_time_s = pr.number_or("settle_time_s", q.settle_time_s, io::non_negative("s"));
+    q.gravity_ramp_s = pr.number_or("gravity_ramp_s", q.gravity_ramp_s, io::non_negative("s"));
+    q.relax_max_s = pr.number_or("relax_max_s", q.relax_max_s, io::positive("s"));
+    q.wait_s = pr.number_or("wait_s", q.wait_s, io::non_negative("s"));
+    q.kick_depth_radii = pr.number_or("kick_depth_radii", q.kick_depth_radii, io::closed(1, 20, "grain radii"));
+    q.record_s = pr.number_or("record_s", q.record_s, io::positive("s"));
+    q.sample_interval_s = pr.number_or("sample_interval_s", q.sample_interval_s, io::positive("s"));
+    q.piston_mass_kg = pr.number_or("piston_mass_kg", q.piston_mass_kg, io::non_negative("kg"));
+    q.settle_drag_per_s = pr.number_or("settle_drag_per_s", q.settle_drag_per_s, io::closed(0, 1e4, "1/s"));
+    q.drag_mode_fraction = pr.number_or("drag_mode_fraction", q.drag_mode_fraction, io::closed(0, 100, "-"));
+    q.pressure_ramp_transits =
+        pr.number_or("pressure_ramp_transits", q.pressure_ramp_transits, io::closed(0.1, 1000, "-"));
+    q.piston_damping_fraction =
+        pr.number_or("piston_damping_fraction", q.piston_damping_fraction, io::closed(0, 10, "-"));
+    if (auto st = pr.optional_table("steady")) {
+      q.steady_kinetic_fraction = st->number_or("kinetic_fraction", q.steady_kinetic_fraction, io::positive("-"));
+      q.steady_piston_speed_m_s = st->number_or("piston_speed_m_s", q.steady_piston_speed_m_s, io::positive("m/s"));
+      q.steady_wall_force_tolerance =
+          st->number_or("wall_force_tolerance", q.steady_wall_force_tolerance, io::open(0, 1, "-"));
+      q.steady_min_coordination = st->number_or("min_coordination", q.steady_min_coordination, io::closed(0, 12, "-"));
+      st->finish();
+    }
+    pr.finish();
+
+    if (auto pb = root.optional_table("probes")) {
+      s.probes.slice_thickness_m = pb->number_or("slice_thickness_m", s.probes.slice_thickness_m, io::positive("m"));
+      s.probes.snapshot_interval_s =
+          pb->number_or("snapshot_interval_s", s.probes.snapshot_interval_s, io::positive("s"));
+      pb->finish();
+    }
+    if (auto nm = root.optional_table("numerics")) {
+      NumericsSpec& n = s.numerics;
+      n.time_step_fraction = nm->number_or("time_step_fraction", n.time_step_fraction, io::half_open(0, 0.1, "-"));
+      n.quiet_time_step_fraction =
+          nm->number_or("quiet_time_step_fraction", n.quiet_time_step_fraction, io::half_open(0, 0.1, "-"));
+      n.adaptive_quiet_steps = nm->boolean_or("adaptive_quiet_steps", n.adaptive_quiet_steps);
+      n.skin_m = nm->number_or("skin_m", n.skin_m, io::positive("m"));
+      n.time_step_s = nm->optional_number("time_step_s", io::positive("s"));
+      nm->finish();
+    }
+    root.finish();
+    s.validate();
+  } catch (const ConfigError& e) {
+    throw doc.locate(e);
+  }
+  return s;
+}
+
+}  // namespace regoseis::column

@@ -1,0 +1,72 @@
+// The column protocol end to end on a small crystal: it settles to the set
+// pressure without a gradient, jammed; the kick's pulse moves down in order;
+// the energy budget closes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "column/observables.hpp"
+#include "column/protocol.hpp"
+#include "small_column.hpp"
+
+namespace regoseis::column {
+namespace {
+
+TEST(ColumnProtocol, SettlesToSetPressureJammedWithoutGradientAt1PaAnd10kPa) {
+  for (double p : {1.0, 1e4}) {
+    const PackingReport& r = testing::settled_small_column(p).report;
+    EXPECT_NEAR(r.top_pressure_pa / p, 1.0, 0.02) << "piston at " << p << " Pa";
+    EXPECT_NEAR(r.bottom_pressure_pa / p, 1.0, 0.02) << "bottom wall: no gradient left at " << p << " Pa";
+    EXPECT_NEAR(r.top_pressure_pa / r.bottom_pressure_pa, 1.0, 0.02) << p << " Pa";
+    EXPECT_GT(r.coordination, 3.0) << "a jammed network at " << p << " Pa";
+    EXPECT_TRUE(r.jammed);
+    EXPECT_TRUE(r.steady) << r.diagnosis;
+    // The crystal's slices hold 2 or 3 layers, so slice stresses alternate about
+    // P (contacts across a slice boundary count half in each); their mean is P.
+    double mean = 0;
+    for (std::size_t k = 0; k + 1 < r.slice_vertical_stress_pa.size(); ++k) mean += r.slice_vertical_stress_pa[k];
+    mean /= static_cast<double>(r.slice_vertical_stress_pa.size() - 1);
+    EXPECT_NEAR(mean / p, 1.0, 0.1) << "mean vertical stress of the full slices at " << p << " Pa";
+  }
+}
+
+TEST(ColumnProtocol, PulseMovesDownInOrderAndEnergyBudgetCloses) {
+  const ColumnScene scene = testing::small_column(100.0, 0.5);
+  const WaveRecord rec = run_wave(scene, testing::settled_small_column(100.0));
+  const Observables o = compute_observables(rec);
+  ASSERT_TRUE(o.arrived) << o.note;
+  // Slices below the kicked one peak later the deeper they are.
+  const int top = rec.slices - 2;  // the highest full slice below the kicked layer's
+  for (int k = 0; k < top; ++k)
+    EXPECT_GT(o.slice_arrival_time_s[k], o.slice_arrival_time_s[k + 1]) << "slice " << k;
+  EXPECT_LT(o.energy_budget_error, 0.01) << "kinetic + elastic + dissipated + piston work";
+  EXPECT_GT(o.wave_speed_m_s, 0);
+  EXPECT_GT(o.dissipated_fraction, 0);
+  EXPECT_LT(o.dissipated_fraction, 1);
+  // The wave's own pressure: a kick of v into a medium of wave speed c and bulk
+  // density rho loads it by about rho c v (acoustic impedance); the container
+  // average sees part of it. The rise must be positive and below that bound.
+  const double rho_bulk = 0.74 * scene.material.density_kg_m3;
+  EXPECT_GT(o.pressure_rise_pa, 0);
+  EXPECT_LT(o.pressure_rise_pa, rho_bulk * o.wave_speed_m_s * scene.protocol.kick_speed_m_s);
+}
+
+TEST(Observables, InterpolatedPeakLocatesAGaussianBetweenSamples) {
+  // A Gaussian pulse sampled every 5e-5 s: the vertex of the parabola in ln E
+  // is exact for a Gaussian, so the peak time is found to a small fraction of
+  // the interval wherever it falls between samples.
+  const double dt = 5e-5, width = 2e-4;
+  for (double centre : {1.23e-3, 1.2e-3, 1.2249e-3}) {
+    std::vector<double> t, e;
+    for (int k = 0; k < 60; ++k) {
+      t.push_back(k * dt);
+      e.push_back(3.0 * std::exp(-0.5 * std::pow((k * dt - centre) / width, 2)));
+    }
+    const auto [tp, ep] = interpolated_peak(t, e);
+    EXPECT_NEAR(tp, centre, 1e-3 * dt) << centre;
+    EXPECT_NEAR(ep, 3.0, 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace regoseis::column
