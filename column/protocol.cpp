@@ -276,6 +276,138 @@ ColumnModes measured_modes(const Simulation& sim, double m_col, double m_piston)
 
 }  // namespace
 
+namespace {
+
+/// The phases of one settling, with what they took.
+class PhaseLog {
+ public:
+  PhaseLog(const Simulation& sim, const ColumnScene& scene) : sim_(sim), scene_(scene) { mark(); }
+  void done(Phase ph) {
+    const PackingReport r = report_packing(sim_, scene_);
+    phases.push_back(PhaseStats{ph, sim_.time() - t_, sim_.step_count() - n_, seconds_since(w_), r.kinetic_energy_j,
+                                r.coordination, r.top_pressure_pa, r.bottom_pressure_pa});
+    mark();
+  }
+  std::vector<PhaseStats> phases;
+
+ private:
+  void mark() {
+    t_ = sim_.time();
+    n_ = sim_.step_count();
+    w_ = Clock::now();
+  }
+  const Simulation& sim_;
+  const ColumnScene& scene_;
+  double t_ = 0;
+  std::int64_t n_ = 0;
+  Clock::time_point w_;
+};
+
+/// The column's dissipation while it relaxes, sized from its measured modes
+/// (refreshed every 200 steps: they change slowly): a drag of drag_mode_fraction
+/// of the lowest mode, and piston_damping_fraction of the piston's critical damping.
+class Dissipation {
+ public:
+  Dissipation(Simulation& sim, const ColumnScene& scene, double m_col, double m_piston)
+      : sim_(sim), pr_(scene.protocol), m_col_(m_col), m_piston_(m_piston) {
+    modes_ = measured_modes(sim, m_col, m_piston);
+    step_ = sim.step_count();
+  }
+  const ColumnModes& modes() {
+    if (sim_.step_count() - step_ >= 200) {
+      modes_ = measured_modes(sim_, m_col_, m_piston_);
+      step_ = sim_.step_count();
+    }
+    return modes_;
+  }
+  /// Piston at `pressure`; its weight on or off; drag and damping from the modes.
+  void apply(double pressure, bool weight) {
+    const ColumnModes& m = modes();
+    sim_.set_background_damping(pr_.drag_mode_fraction * m.lowest_rad_s);
+    Piston pp = sim_.top_wall().piston;
+    pp.pressure_pa = pressure;
+    pp.damping_n_s_m = pr_.piston_damping_fraction * m.piston_critical_n_s_m;
+    pp.feels_gravity = weight;
+    sim_.set_piston(pp);
+  }
+
+ private:
+  Simulation& sim_;
+  const ProtocolSpec& pr_;
+  double m_col_, m_piston_;
+  ColumnModes modes_{};
+  std::int64_t step_ = 0;
+};
+
+/// Steps 3 to 5 of the protocol, from a column loaded at p_start without
+/// gravity: the piston pressure goes to P quasi-statically (ln P moves by one
+/// e-fold per pressure_ramp_transits column transits, down or up), the column
+/// relaxes at P until steady, then waits at the wave's restitution.
+void bring_to_pressure(Simulation& sim, const ColumnScene& scene, PhaseRunner& runner, Dissipation& dissipation,
+                       PhaseLog& log, double p_start) {
+  const ProtocolSpec& pr = scene.protocol;
+  const double target = pr.overburden_pa;
+  double p_now = p_start;
+  dissipation.apply(p_now, false);
+  if (std::fabs(std::log(p_start / target)) > 1e-4) {
+    const double direction = p_start > target ? -1.0 : 1.0;
+    double last = sim.time();
+    runner.run(
+        Phase::decompress, 1e9,
+        [&](double) {
+          const double elapsed = sim.time() - last;
+          last = sim.time();
+          const double tau = pr.pressure_ramp_transits * dissipation.modes().transit_s;
+          p_now *= std::exp(direction * elapsed / tau);
+          const bool there = direction < 0 ? p_now <= target : p_now >= target;
+          if (there) p_now = target;
+          dissipation.apply(p_now, false);
+          return there;
+        },
+        10);
+  }
+  dissipation.apply(target, false);
+  log.done(Phase::decompress);
+
+  // Relax at P until steady and jammed (three checks in a row, one per transit
+  // time), or give up after relax_max_s and say so.
+  int steady_checks = 0;
+  const double check_interval = std::max(5e-4, dissipation.modes().transit_s);
+  double next_check = 0;
+  runner.run(Phase::relax, pr.relax_max_s, [&](double t) {
+    if (t < next_check) return false;
+    next_check = t + check_interval;
+    steady_checks = report_packing(sim, scene).steady ? steady_checks + 1 : 0;
+    return steady_checks >= 3;
+  });
+  log.done(Phase::relax);
+
+  // Drag off, the wave's restitution, wait. The piston keeps its damping: it
+  // stands for the overburden above the column. (A random column near its
+  // isostatic limit may creep in the wait at the lowest pressures, the drag no
+  // longer holding it: the report before the kick says so.)
+  sim.set_background_damping(0.0);
+  sim.set_contact_model(scene.contact_model(scene.contact.wave_restitution, false));
+  runner.run(Phase::wait, pr.wait_s, [](double) { return false; });
+  log.done(Phase::wait);
+}
+
+SettledColumn finish(const Simulation& sim, const ColumnScene& scene, PhaseLog& log, Clock::time_point start,
+                     double m_piston, Dissipation& dissipation) {
+  SettledColumn out;
+  out.settings = sim.settings();
+  out.state = sim.state();
+  out.report = report_packing(sim, scene);
+  out.settle_wall_time_s = seconds_since(start);
+  out.settle_steps = sim.step_count();
+  out.piston_mass_kg = m_piston;
+  out.piston_damping_n_s_m = dissipation.modes().piston_critical_n_s_m;
+  out.phases = std::move(log.phases);
+  return out;
+}
+
+}  // namespace
+
 SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& progress) {
   const auto start = Clock::now();
   InitialColumn column = build_initial_column(scene);
@@ -304,125 +436,66 @@ SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& pr
   s.time_step_s = automatic_time_step(column.grains, scene.material, 1.0, scene.numerics.time_step_fraction).time_step_s;
   Simulation sim(s, column.grains);
   PhaseRunner runner{sim, scene, progress, start, QuietStepper(scene, sim.particles())};
-  SettledColumn out;
-  auto phase_done = [&, t = sim.time(), n = sim.step_count(), w = Clock::now()](Phase ph) mutable {
-    const PackingReport r = report_packing(sim, scene);
-    out.phases.push_back(PhaseStats{ph, sim.time() - t, sim.step_count() - n, seconds_since(w), r.kinetic_energy_j,
-                                    r.coordination, r.top_pressure_pa, r.bottom_pressure_pa});
-    t = sim.time();
-    n = sim.step_count();
-    w = Clock::now();
-  };
-  auto set_piston = [&](double pressure, double damping, bool weight) {
-    Piston pp = sim.top_wall().piston;
-    pp.pressure_pa = pressure;
-    pp.damping_n_s_m = damping;
-    pp.feels_gravity = weight;
-    sim.set_piston(pp);
-  };
-
+  PhaseLog log(sim, scene);
   const double m_col = total_mass(sim.particles());
   const double g = pr.gravity_m_s2;
+
   // 1. Settle under gravity beneath the piston: at least settle_time_s, then on
-  // until the grains are quiet (kinetic energy below 1e-8 of the column's weight
+  // until the grains are quiet (kinetic energy below 1e-7 of the column's weight
   // times its height), up to eight times settle_time_s.
   runner.run(Phase::settle, pr.settle_time_s, [](double) { return false; });
-  const double quiet = 1e-8 * m_col * std::max(g, 1.0) * column.top_z;
+  const double quiet = 1e-7 * m_col * std::max(g, 1.0) * column.top_z;
   const double chunk = std::max(0.02, 0.25 * pr.settle_time_s);
   for (int extra = 0; extra < 28 && EnergyProbe::sample(sim).kinetic > quiet; ++extra)
     runner.run(Phase::settle, chunk, [](double) { return false; });
-  phase_done(Phase::settle);
+  log.done(Phase::settle);
 
-  // 2. Hand gravity's load over to the piston: gravity (on the grains and the
-  // piston) ramps to zero while the piston pressure rises by the mean load it
-  // carried, (m_col/2 + M) g / A. The column stays loaded; only the gradient
-  // goes. Releasing gravity instead lets the stored compression out at once,
-  // and at low P the column then flies apart (coordination ~0, as seen in LAMMPS).
-  const double handover = (0.5 * m_col + piston.mass_kg) * g / area;
-  const double p_mid = pr.overburden_pa + handover;
-  // The modes change slowly: measure them every 200 steps, not at every update.
-  ColumnModes modes = measured_modes(sim, m_col, piston.mass_kg);
-  std::int64_t modes_step = sim.step_count();
-  auto current_modes = [&] {
-    if (sim.step_count() - modes_step >= 200) {
-      modes = measured_modes(sim, m_col, piston.mass_kg);
-      modes_step = sim.step_count();
-    }
-    return modes;
-  };
-  auto dissipation = [&](double pressure, bool weight) {
-    const ColumnModes m = current_modes();
-    sim.set_background_damping(pr.drag_mode_fraction * m.lowest_rad_s);
-    set_piston(pressure, pr.piston_damping_fraction * m.piston_critical_n_s_m, weight);
-  };
-  if (pr.gravity_ramp_s > 0 && g > 0) {
-    const double t0 = sim.time();
+  // 2. Release gravity slowly: g decays exponentially, one e-fold per
+  // pressure_ramp_transits column transit times at the column's mean pressure
+  // (the overburden plus half the weight still acting), until the weight is a
+  // thousandth of P x area; then g = 0. The bottom decompresses quasi-statically
+  // from the gravity load to P, and the loose top is never squeezed (a handover
+  // of the weight to the piston compressed it tenfold and broke the network).
+  // Released at once, the stored compression launches the grains and at low P
+  // the column flies apart (coordination ~0, as seen in LAMMPS).
+  Dissipation dissipation(sim, scene, m_col, piston.mass_kg);
+  if (g > 0) {
+    double g_now = g, last = sim.time();
+    const double weight_per_area = (0.5 * m_col + piston.mass_kg) / area;
     runner.run(
-        Phase::ramp, pr.gravity_ramp_s,
+        Phase::ramp, 1e9,
         [&](double) {
-          const double f = std::min(1.0, (sim.time() - t0) / pr.gravity_ramp_s);
-          sim.set_gravity(Vec3{0, 0, -g * (1 - f)});
-          dissipation(pr.overburden_pa + f * handover, true);
-          return false;
+          const double elapsed = sim.time() - last;
+          last = sim.time();
+          const double tau = pr.pressure_ramp_transits * dissipation.modes().transit_s;
+          g_now *= std::exp(-elapsed / tau);
+          const bool gone = weight_per_area * g_now < 1e-3 * pr.overburden_pa || g_now < 1e-9 * g;
+          if (gone) g_now = 0;
+          sim.set_gravity(Vec3{0, 0, -g_now});
+          dissipation.apply(pr.overburden_pa, !gone);
+          return gone;
         },
         10);
   }
   sim.set_gravity(Vec3{0, 0, 0});
-  dissipation(p_mid, false);
-  phase_done(Phase::ramp);
+  log.done(Phase::ramp);
 
-  // 3. Bring the pressure down to P: ln P falls at one e-fold per
-  // pressure_ramp_transits column transit times at the current pressure, so the
-  // column follows quasi-statically however low P is.
-  double p_now = p_mid;
-  if (p_mid > pr.overburden_pa * 1.0001) {
-    double last = sim.time();
-    runner.run(
-        Phase::decompress, 1e9,
-        [&](double) {
-          const double elapsed = sim.time() - last;
-          last = sim.time();
-          const double tau = pr.pressure_ramp_transits * current_modes().transit_s;
-          p_now = std::max(pr.overburden_pa, p_now * std::exp(-elapsed / tau));
-          dissipation(p_now, false);
-          return p_now <= pr.overburden_pa;
-        },
-        10);
-  }
-  dissipation(pr.overburden_pa, false);
-  phase_done(Phase::decompress);
+  // 3-5. To P, relax, wait.
+  bring_to_pressure(sim, scene, runner, dissipation, log, pr.overburden_pa);
+  return finish(sim, scene, log, start, piston.mass_kg, dissipation);
+}
 
-  // 4. Relax at P until steady and jammed (three checks in a row), or give up
-  // after relax_max_s and say so.
-  int steady_checks = 0;
-  const ColumnModes at_p = measured_modes(sim, m_col, piston.mass_kg);
-  const double check_interval = std::max(5e-4, at_p.transit_s);
-  double next_check = 0;
-  auto until_steady = [&](double t) {
-    if (t < next_check) return false;
-    next_check = t + check_interval;
-    steady_checks = report_packing(sim, scene).steady ? steady_checks + 1 : 0;
-    return steady_checks >= 3;
-  };
-  runner.run(Phase::relax, pr.relax_max_s, until_steady);
-  phase_done(Phase::relax);
-
-  // 5. Drag off, the wave's restitution, wait. The piston keeps its damping: it
-  // stands for the overburden above the column. (A random column near its
-  // isostatic limit may creep in the wait at the lowest pressures, the drag no
-  // longer holding it: the report before the kick says so.)
-  sim.set_background_damping(0.0);
-  sim.set_contact_model(scene.contact_model(scene.contact.wave_restitution, false));
-  runner.run(Phase::wait, pr.wait_s, [](double) { return false; });
-  phase_done(Phase::wait);
-
-  out.settings = sim.settings();
-  out.state = sim.state();
-  out.report = report_packing(sim, scene);
-  out.settle_wall_time_s = seconds_since(start);
-  out.settle_steps = sim.step_count();
-  out.piston_mass_kg = piston.mass_kg;
-  out.piston_damping_n_s_m = at_p.piston_critical_n_s_m;
+SettledColumn repressurize(const ColumnScene& scene, const SettledColumn& from, const ProgressCallback& progress) {
+  const auto start = Clock::now();
+  Simulation sim(from.settings, from.state);
+  // Back to the settling restitution for the pressure change and the relaxation.
+  sim.set_contact_model(scene.contact_model(scene.contact.settle_restitution, false));
+  PhaseRunner runner{sim, scene, progress, start, QuietStepper(scene, sim.particles())};
+  PhaseLog log(sim, scene);
+  Dissipation dissipation(sim, scene, total_mass(sim.particles()), from.piston_mass_kg);
+  bring_to_pressure(sim, scene, runner, dissipation, log, from.state.top.piston.pressure_pa);
+  SettledColumn out = finish(sim, scene, log, start, from.piston_mass_kg, dissipation);
+  out.settle_steps = sim.step_count() - from.state.step;
   return out;
 }
 

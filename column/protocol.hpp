@@ -107,6 +107,11 @@ InitialColumn build_initial_column(const ColumnScene& scene);
 /// the numerics fail.
 SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& progress = {});
 
+/// The same column at another overburden (the sweep's pressure path): from a
+/// settled column, the piston pressure moves to the scene's P quasi-statically,
+/// then relax and wait as in settle_column. Saves the settling under gravity.
+SettledColumn repressurize(const ColumnScene& scene, const SettledColumn& from, const ProgressCallback& progress = {});
+
 /// Kicks and records (phase record), starting from a settled column.
 WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, const ProgressCallback& progress = {});
 

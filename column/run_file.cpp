@@ -14,7 +14,7 @@ namespace regoseis::column {
 
 namespace fs = std::filesystem;
 
-std::string packing_key_text(const ColumnScene& s) {
+std::string packing_key_text(const ColumnScene& s, const std::string& history) {
   std::ostringstream t;
   t.precision(17);
   const PackingSpec& p = s.packing;
@@ -33,7 +33,7 @@ std::string packing_key_text(const ColumnScene& s) {
     << c.tangential_damping_ratio << ' ' << c.tensile_strength_pa << ' ' << c.settle_restitution << ' '
     << c.wave_restitution;
   const ProtocolSpec& q = s.protocol;
-  t << "\nprotocol " << q.overburden_pa << ' ' << q.gravity_m_s2 << ' ' << q.settle_time_s << ' ' << q.gravity_ramp_s
+  t << "\nprotocol " << q.overburden_pa << ' ' << q.gravity_m_s2 << ' ' << q.settle_time_s
     << ' ' << q.relax_max_s << ' ' << q.wait_s << ' ' << q.steady_kinetic_fraction << ' ' << q.steady_piston_speed_m_s
     << ' ' << q.steady_wall_force_tolerance << ' ' << q.steady_min_coordination << ' ' << q.piston_mass_kg << ' '
     << q.settle_drag_per_s << ' ' << q.drag_mode_fraction << ' ' << q.piston_damping_fraction << ' '
@@ -41,12 +41,13 @@ std::string packing_key_text(const ColumnScene& s) {
   const NumericsSpec& n = s.numerics;
   t << "\nnumerics " << n.time_step_fraction << ' ' << n.quiet_time_step_fraction << ' ' << n.adaptive_quiet_steps
     << ' ' << n.skin_m << ' ' << s.probes.slice_thickness_m << '\n';
+  if (!history.empty()) t << history << '\n';
   return t.str();
 }
 
-std::string packing_key(const ColumnScene& s) {
+std::string packing_key(const ColumnScene& s, const std::string& history) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
-  for (unsigned char ch : packing_key_text(s)) {
+  for (unsigned char ch : packing_key_text(s, history)) {
     h ^= ch;
     h *= 1099511628211ull;
   }
@@ -117,14 +118,14 @@ void write_settled(io::H5Group g, const SettledColumn& s) {
 }
 }  // namespace
 
-std::optional<SettledColumn> PackingCache::load(const ColumnScene& scene) const {
-  const std::string path = path_for(packing_key(scene));
+std::optional<SettledColumn> PackingCache::load(const ColumnScene& scene, const std::string& history) const {
+  const std::string path = path_for(packing_key(scene, history));
   std::error_code ec;
   if (!fs::exists(path, ec)) return std::nullopt;
   try {
     io::H5Input in(path, io::Layout{kPackingLayout, kPackingLayoutVersion});
     const io::H5InGroup root = in.root();
-    if (root.text("key_text") != packing_key_text(scene)) return std::nullopt;  // a hash collision: settle anew
+    if (root.text("key_text") != packing_key_text(scene, history)) return std::nullopt;  // a hash collision: settle anew
     const io::H5InGroup g = root.group("settled");
     SettledColumn s;
     s.settings = read_settings(g.group("settings"));
@@ -139,14 +140,14 @@ std::optional<SettledColumn> PackingCache::load(const ColumnScene& scene) const 
   }
 }
 
-void PackingCache::store(const ColumnScene& scene, const SettledColumn& settled) const {
+void PackingCache::store(const ColumnScene& scene, const SettledColumn& settled, const std::string& history) const {
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) throw IoError(dir_, "cannot create the packing cache folder (" + ec.message() + ")",
                         "Pass --cache-dir with a writable folder, or --no-cache");
-  io::H5Output out(path_for(packing_key(scene)), io::Layout{kPackingLayout, kPackingLayoutVersion}, true);
+  io::H5Output out(path_for(packing_key(scene, history)), io::Layout{kPackingLayout, kPackingLayoutVersion}, true);
   io::H5Group root = out.root();
-  root.write_text("key_text", packing_key_text(scene));
+  root.write_text("key_text", packing_key_text(scene, history));
   root.attribute("written_by", version_line());
   root.attribute("date", utc_timestamp());
   write_settled(root.group("settled"), settled);

@@ -21,9 +21,11 @@ inline constexpr int kPackingLayoutVersion = 1;
 /// canonical text of every input that shapes it (packing, material, contact,
 /// protocol up to the wait, numerics) and of the code (version and commit).
 /// The kick, the record and the probes do not enter it.
-std::string packing_key(const ColumnScene& scene);
+/// `history` names how the packing was reached when not settled from scratch
+/// (a sweep's pressure path: "path 50000 20000 ..."); it enters the key.
+std::string packing_key(const ColumnScene& scene, const std::string& history = "");
 /// The canonical text hashed by packing_key (stored in the cache file).
-std::string packing_key_text(const ColumnScene& scene);
+std::string packing_key_text(const ColumnScene& scene, const std::string& history = "");
 
 /// Default cache folder: $REGOSEIS_CACHE_DIR, else $XDG_CACHE_HOME/regoseis/packings,
 /// else ~/.cache/regoseis/packings.
@@ -35,9 +37,9 @@ class PackingCache {
   std::string path_for(const std::string& key) const;
   /// The cached packing for the scene, if there is one (an unreadable or
   /// mismatching cache file is ignored, never trusted).
-  std::optional<SettledColumn> load(const ColumnScene& scene) const;
+  std::optional<SettledColumn> load(const ColumnScene& scene, const std::string& history = "") const;
   /// Stores atomically (creates the folder).
-  void store(const ColumnScene& scene, const SettledColumn& settled) const;
+  void store(const ColumnScene& scene, const SettledColumn& settled, const std::string& history = "") const;
 
  private:
   std::string dir_;

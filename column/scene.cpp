@@ -51,8 +51,6 @@ void ColumnScene::validate() const {
           "protocol.gravity_m_s2", "a settling gravity in [0, 1000] [m/s^2]", pr.gravity_m_s2);
   require(std::isfinite(pr.settle_time_s) && pr.settle_time_s >= 0 && pr.settle_time_s <= 100,
           "protocol.settle_time_s", "a time in [0, 100] [s]", pr.settle_time_s);
-  require(std::isfinite(pr.gravity_ramp_s) && pr.gravity_ramp_s >= 0 && pr.gravity_ramp_s <= 100,
-          "protocol.gravity_ramp_s", "a time in [0, 100] [s]", pr.gravity_ramp_s);
   require(finite_positive(pr.relax_max_s) && pr.relax_max_s <= 1000, "protocol.relax_max_s",
           "a time in (0, 1000] [s]", pr.relax_max_s);
   require(std::isfinite(pr.wait_s) && pr.wait_s >= 0 && pr.wait_s <= 100, "protocol.wait_s",

@@ -42,15 +42,15 @@ struct ContactSpec {
 };
 
 /// The protocol, in the study's order (column/protocol.hpp): settle under
-/// gravity beneath the piston; hand gravity's load over to the piston; bring the
-/// piston down to P in steps slower than the column responds; relax at P until
-/// steady; wait; kick; record.
+/// gravity beneath the piston; release gravity slower than the column responds;
+/// relax at P until steady; wait; kick; record.
 struct ProtocolSpec {
   double overburden_pa = 100;         // P imposed by the piston [Pa]
   double gravity_m_s2 = 9.81;         // while settling [m/s^2]
   double settle_time_s = 0.25;        // minimum time under full gravity [s]
-  double gravity_ramp_s = 0.2;        // gravity to zero (its load to the piston) over this [s]
-  double pressure_ramp_transits = 20;  // e-folding time of the piston pressure, in column transits [-]
+  // e-folding time of gravity's release and of the piston pressure along a
+  // sweep's pressure path, in column transit times at the current pressure [-]
+  double pressure_ramp_transits = 20;
   double relax_max_s = 2.0;           // give up (report unjammed) after this [s]
   double wait_s = 0.5;                // after settling is finished, before the kick [s]
   double kick_speed_m_s = 0.5;        // downward speed given to the top grains [m/s]
@@ -67,7 +67,7 @@ struct ProtocolSpec {
   double steady_min_coordination = 3.0;     // [-]
   double piston_mass_kg = 0;                // 0: one layer of grains' mass
   // Dissipation while relaxing (off for the wait):
-  double settle_drag_per_s = 10.0;          // background drag F = -c m v under gravity [1/s]
+  double settle_drag_per_s = 30.0;          // background drag F = -c m v under gravity [1/s]
   double drag_mode_fraction = 0.2;          // afterwards: c = this x the column's lowest mode frequency [-]
   double piston_damping_fraction = 0.05;    // of the piston's critical damping on the column [-]
 };

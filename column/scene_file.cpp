@@ -84,7 +84,6 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     q.gravity_m_s2 = gravity ? pr.number_or("gravity_m_s2", q.gravity_m_s2, io::positive("m/s^2")) : 0.0;
     if (!gravity) pr.allow({"gravity_m_s2"});
     q.settle_time_s = pr.number_or("settle_time_s", q.settle_time_s, io::non_negative("s"));
-    q.gravity_ramp_s = pr.number_or("gravity_ramp_s", q.gravity_ramp_s, io::non_negative("s"));
     q.relax_max_s = pr.number_or("relax_max_s", q.relax_max_s, io::positive("s"));
     q.wait_s = pr.number_or("wait_s", q.wait_s, io::non_negative("s"));
     q.kick_depth_radii = pr.number_or("kick_depth_radii", q.kick_depth_radii, io::closed(1, 20, "grain radii"));

@@ -1,6 +1,6 @@
 // A small crystal column for the column tests: 4 x 4 sites x 12 layers of
 // 2.5 cm basalt (192 grains, 26 cm tall), with the study's protocol shortened
-// in time (settle 0.1 s, ramp 0.05 s, wait 0.05 s, record 4 ms) so the suite
+// in time (settle 0.1 s, wait 0.05 s, record 4 ms) so the suite
 // stays quick; the physics checks do not depend on those lengths.
 #pragma once
 
@@ -21,7 +21,6 @@ inline ColumnScene small_column(double pressure_pa, double kick_m_s) {
   s.packing.sites_y = 4;
   s.packing.layers = 12;
   s.protocol.settle_time_s = 0.1;
-  s.protocol.gravity_ramp_s = 0.05;
   s.protocol.wait_s = 0.05;
   s.protocol.record_s = 0.004;
   return s;
