@@ -1,0 +1,150 @@
+// Synthetic sweeps for the fit tests: case results drawn from known laws
+// (v^2 = A + B (P + dP)^n, dP = r0 v^r1, E(z) = E0 a^z with ln a linear in
+// ln v and ln P, fraction = d0 + d1 ln v) with noise from a fixed-seed
+// generator; plus scratch folders and a shell runner for the python checks.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "calibrate/case_result.hpp"
+
+namespace regoseis::test {
+
+/// The laws a synthetic sweep is drawn from, and its noise.
+struct SweepModel {
+  std::string packing = "rcp";
+  double a_m2_s2 = 2500.0;        // A: v_p floor 50 m/s
+  double n = 0.5;                 // power of the total pressure
+  double vmax_m_s = 300.0;        // speed at 1e5 Pa, which sets B
+  double r0_pa = 200.0;           // dP = r0 v^r1
+  double r1 = 1.0;
+  double c0 = std::log(0.1), c_v = 0.2, c_p = -0.05;  // ln a = c0 + c_v ln v + c_p ln P
+  double d0 = 0.6, d1 = 0.05;     // fraction = d0 + d1 ln v
+  double density_kg_m3 = 1700.0;
+  double speed_noise = 0.01;      // fractional, one sigma
+  double rise_noise = 0.05;       // fractional
+  double energy_noise = 0.05;     // sigma of ln E per slice
+  double fraction_noise = 0.01;   // absolute
+  int slices = 16;                // 5 cm each, bottom first
+  double slice_m = 0.05;
+  std::vector<double> pressures_pa{1, 3, 10, 30, 100, 300, 1e3, 3e3, 1e4, 3e4, 1e5};
+  std::vector<std::string> kicks{"0.01", "0.05", "0.1", "0.5"};
+
+  double b() const { return (vmax_m_s * vmax_m_s - a_m2_s2) / std::pow(1e5, n); }
+  double rise_pa(double v) const { return r0_pa * std::pow(v, r1); }
+  double speed_m_s(double p, double v) const { return std::sqrt(a_m2_s2 + b() * std::pow(p + rise_pa(v), n)); }
+  double a_per_m(double v, double p) const { return std::exp(c0 + c_v * std::log(v) + c_p * std::log(p)); }
+};
+
+/// One case of the sweep: every observable from the model, with noise.
+inline calibrate::CaseResult synthetic_case(const SweepModel& m, double p, const std::string& kick,
+                                            std::mt19937_64& rng, std::uint64_t seed = 1) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  calibrate::CaseResult c;
+  c.packing = m.packing;
+  c.overburden_pa = p;
+  c.kick_label = kick;
+  c.kick_speed_m_s = std::stod(kick);
+  c.seed = seed;
+  c.arrived = true;
+  c.jammed = true;
+  const double v = c.kick_speed_m_s;
+  c.pressure_rise_pa = m.rise_pa(v) * (1 + m.rise_noise * g(rng));
+  // The speed follows the total pressure the case actually saw.
+  c.wave_speed_m_s = std::sqrt(m.a_m2_s2 + m.b() * std::pow(p + c.pressure_rise_pa, m.n)) * (1 + m.speed_noise * g(rng));
+  c.pressure_before_pa = p;
+  c.dissipated_fraction = m.d0 + m.d1 * std::log(v) + m.fraction_noise * g(rng);
+  c.bulk_density_kg_m3 = m.density_kg_m3 * (1 + 0.002 * g(rng));
+  c.travel_distance_m = 0.7;
+  c.arrival_time_s = c.travel_distance_m / c.wave_speed_m_s;
+  c.kick_energy_j = 1e-3 * v * v;
+  // Slices: centres 0.025 + 0.05 s above the floor, the kick 1.25 cm below the
+  // top, so the top slice's centre is 1.25 cm from the kick (inside the kicked
+  // region) and the bottom one's is the deepest.
+  const double height = m.slices * m.slice_m;
+  const double kick_height = height - 0.0125;
+  const double a = m.a_per_m(v, p);
+  for (int s = 0; s < m.slices; ++s) {
+    const double z = kick_height - (0.5 + s) * m.slice_m;
+    c.slice_depth_m.push_back(z);
+    double e = c.kick_energy_j * std::pow(a, z) * std::exp(m.energy_noise * g(rng));
+    if (s == 0) e *= 2.0;              // the floor's reflection: must be left out
+    if (s == m.slices - 1) e *= 10.0;  // the kicked grains themselves: must be left out
+    c.slice_peak_energy_j.push_back(e);
+  }
+  return c;
+}
+
+/// A full sweep: every pressure and kick of the model.
+inline std::vector<calibrate::CaseResult> synthetic_sweep(const SweepModel& m, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<calibrate::CaseResult> cases;
+  for (const std::string& k : m.kicks)
+    for (double p : m.pressures_pa) cases.push_back(synthetic_case(m, p, k, rng, seed));
+  return cases;
+}
+
+/// A fresh folder under the system temp dir, removed on destruction.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::random_device rd;
+    path_ = std::filesystem::temp_directory_path() /
+            ("regoseis-fits-test-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct RunResult {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+/// Runs a shell command line, capturing its output through a file.
+inline RunResult run_command(const std::string& command, const ScratchDir& dir) {
+  const std::string o = dir.file(".output");
+  const int rc = std::system((command + " >" + o + " 2>&1").c_str());
+  RunResult r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.output = read_file(o);
+  return r;
+}
+
+/// Debian's interpreter: the one with h5py and matplotlib.
+inline std::string debian_python() { return "/usr/bin/python3"; }
+inline std::string source_dir() { return REGOSEIS_SOURCE_DIR; }
+
+}  // namespace regoseis::test
