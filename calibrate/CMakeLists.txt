@@ -6,3 +6,13 @@ target_link_libraries(regoseis_laws PUBLIC regoseis_common PRIVATE regoseis_io r
 add_library(regoseis_fits STATIC fits.cpp report.cpp fit_file.cpp)
 target_link_libraries(regoseis_fits PUBLIC regoseis_laws regoseis_io regoseis_common
   PRIVATE Eigen3::Eigen)
+
+# calibrate: sweeps of column runs (the store of finished cases, MPI ranks) and
+# the calibration file. Drives column/ and dem_core/.
+add_library(regoseis_calibrate STATIC sweep.cpp case_store.cpp sweep_runner.cpp calibration_file.cpp
+  parallel_run.cpp)
+target_link_libraries(regoseis_calibrate PUBLIC regoseis_fits regoseis_column regoseis_io regoseis_common)
+if(REGOSEIS_HAVE_MPI)
+  target_link_libraries(regoseis_calibrate PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(regoseis_calibrate PRIVATE REGOSEIS_HAVE_MPI)
+endif()

@@ -1,0 +1,109 @@
+#include "calibrate/sweep_runner.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include "column/observables.hpp"
+#include "column/run_file.hpp"
+
+namespace regoseis::calibrate {
+
+CaseResult case_result(const Sweep& s, const Case& c, const column::SettledColumn& settled,
+                       const column::WaveRecord& rec) {
+  const column::Observables o = column::compute_observables(rec);
+  CaseResult r;
+  r.packing = s.packings[c.packing];
+  r.overburden_pa = s.pressures_pa[c.pressure];
+  r.kick_speed_m_s = s.kicks[c.kick].speed_m_s;
+  r.kick_label = s.kicks[c.kick].label;
+  r.tensile_strength_pa = s.tensile_strengths_pa[c.strength];
+  r.seed = c.seed;
+  r.arrived = o.arrived;
+  r.jammed = settled.report.jammed;
+  r.wave_speed_m_s = o.wave_speed_m_s;
+  r.arrival_time_s = o.arrival_time_s;
+  r.travel_distance_m = o.travel_distance_m;
+  r.pressure_before_pa = o.pressure_before_pa;
+  r.pressure_rise_pa = o.pressure_rise_pa;
+  r.dissipated_fraction = o.dissipated_fraction;
+  r.energy_budget_error = o.energy_budget_error;
+  r.kick_energy_j = rec.kick_energy_j;
+  r.bulk_density_kg_m3 = settled.report.packing_fraction * s.scenes[c.packing].material.density_kg_m3;
+  r.coordination = settled.report.coordination;
+  r.slice_depth_m = o.slice_depth_m;
+  r.slice_peak_energy_j = o.slice_peak_energy_j;
+  r.wall_time_s = rec.wall_time_s;
+  return r;
+}
+
+std::size_t run_sweep(const Sweep& s, const CaseStore& store, const SweepOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<CaseGroup> groups = plan(s);
+  std::vector<const CaseGroup*> mine;
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    if (static_cast<int>(g % static_cast<std::size_t>(o.ranks)) == o.rank) mine.push_back(&groups[g]);
+  SweepProgress p;
+  std::size_t to_run = 0;
+  for (const CaseGroup* g : mine)
+    for (const Case& c : g->cases) {
+      ++p.total;
+      if (!store.has(c.id)) ++to_run;
+      else ++p.done;
+    }
+  const std::size_t already = p.done;
+  auto report = [&](const std::string& what) {
+    if (!o.progress) return;
+    p.current = what;
+    p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::size_t ran = p.done - already;
+    p.eta_s = ran > 0 ? p.wall_s / static_cast<double>(ran) * static_cast<double>(p.total - p.done) : -1;
+    o.progress(p);
+  };
+  const column::PackingCache cache(o.cache_dir.empty() ? column::default_cache_dir() : o.cache_dir);
+  std::size_t ran = 0;
+  for (const CaseGroup* g : mine) {
+    bool todo = false;
+    for (const Case& c : g->cases) todo = todo || !store.has(c.id);
+    if (!todo) continue;
+    std::optional<column::SettledColumn> settled;
+    std::size_t settled_pressure = SIZE_MAX;
+    std::ostringstream history;  // the pressures a path packing went through
+    for (const Case& c : g->cases) {
+      const column::ColumnScene scene = scene_for(s, c);
+      if (c.pressure != settled_pressure) {
+        // A new pressure: settle from scratch (the first of a group), or step
+        // the piston from the previous pressure along the path.
+        const bool first = !settled.has_value();
+        if (!first) history << (history.tellp() > 0 ? " " : "path ") << s.pressures_pa[settled_pressure];
+        const std::string hist = first ? "" : history.str();
+        std::optional<column::SettledColumn> cached;
+        if (o.use_cache) cached = cache.load(scene, hist);
+        if (cached) {
+          settled = std::move(cached);
+        } else {
+          report(c.id + ": " + (first ? "settling" : "repressurizing"));
+          settled = first ? column::settle_column(scene, o.column_progress)
+                          : column::repressurize(scene, *settled, o.column_progress);
+          if (o.use_cache) cache.store(scene, *settled, hist);
+        }
+        settled_pressure = c.pressure;
+      }
+      if (store.has(c.id)) continue;
+      report(c.id + ": wave");
+      const column::WaveRecord rec = column::run_wave(scene, *settled, o.column_progress);
+      StoredCase sc;
+      sc.id = c.id;
+      sc.result = case_result(s, c, *settled, rec);
+      sc.time_s = rec.time_s;
+      for (std::size_t k = 0; k < rec.time_s.size() && 9 * k + 8 < rec.container_stress_pa.size(); ++k)
+        sc.container_vertical_stress_pa.push_back(rec.container_stress_pa[9 * k + 8]);
+      store.put(sc);
+      ++ran;
+      ++p.done;
+      report(c.id + ": done");
+    }
+  }
+  return ran;
+}
+
+}  // namespace regoseis::calibrate

@@ -1,0 +1,37 @@
+// Runs a sweep's cases: groups that share a settled packing run in order (one
+// settle, or one settle and a pressure path, per group), each finished case is
+// stored at once, and a rank of an MPI job takes every size-th group.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "calibrate/case_store.hpp"
+#include "calibrate/sweep.hpp"
+#include "column/protocol.hpp"
+
+namespace regoseis::calibrate {
+
+struct SweepProgress {
+  std::size_t done = 0, total = 0;   // cases of this rank
+  std::string current;               // case id or phase
+  double wall_s = 0, eta_s = -1;
+};
+
+struct SweepOptions {
+  std::string cache_dir;   // settled packings (shared between runs and ranks)
+  bool use_cache = true;
+  int rank = 0, ranks = 1;
+  std::function<void(const SweepProgress&)> progress;
+  column::ProgressCallback column_progress;
+};
+
+/// The column result as the fits see it.
+CaseResult case_result(const Sweep& s, const Case& c, const column::SettledColumn& settled,
+                       const column::WaveRecord& rec);
+
+/// Runs every case of this rank's groups that `store` does not hold yet.
+/// Returns the number of cases run.
+std::size_t run_sweep(const Sweep& s, const CaseStore& store, const SweepOptions& o);
+
+}  // namespace regoseis::calibrate
