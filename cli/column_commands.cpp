@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "column/protocol.hpp"
 #include "column/run_file.hpp"
 #include "column/scene_file.hpp"
+#include "column/snapshots.hpp"
 #include "common/errors.hpp"
 #include "common/json.hpp"
 #include "common/provenance.hpp"
@@ -73,6 +75,12 @@ class ProgressPrinter {
   std::chrono::steady_clock::time_point phase_start_{}, last_line_{};
 };
 
+/// run.h5 -> run_snapshots.h5 (and run_snapshots.xdmf beside it).
+std::string snapshot_path(const std::string& out) {
+  std::filesystem::path p(out);
+  return (p.parent_path() / (p.stem().string() + "_snapshots.h5")).string();
+}
+
 std::string fmt(double v, const char* spec = "%.4g") {
   char b[64];
   std::snprintf(b, sizeof b, spec, v);
@@ -93,6 +101,8 @@ void run_simulate(const SimulateOptions& o) {
   }
   // Refuse a run whose output cannot be written before spending minutes on it.
   if (!o.out.empty()) io::AtomicFile probe(o.out, o.overwrite);
+  if (scene.probes.snapshots && o.out.empty())
+    throw ConfigError("effects.snapshots", "--out FILE when snapshots are on (they go beside it)", "no --out");
 
   auto printer = std::make_shared<ProgressPrinter>();
   column::ProgressCallback progress = [printer](const column::Progress& p) { (*printer)(p); };
@@ -109,7 +119,14 @@ void run_simulate(const SimulateOptions& o) {
     settled = column::settle_column(scene, progress);
     if (!o.no_cache) cache.store(scene, *settled);
   }
-  const column::WaveRecord rec = column::run_wave(scene, *settled, progress);
+  std::unique_ptr<column::SnapshotWriter> snapshots;
+  column::SnapshotCallback snap;
+  if (scene.probes.snapshots) {
+    snapshots = std::make_unique<column::SnapshotWriter>(snapshot_path(o.out), o.overwrite);
+    snap = [&snapshots](double t, const dem::ParticleStore& p) { snapshots->write(t, p); };
+  }
+  const column::WaveRecord rec = column::run_wave(scene, *settled, progress, snap);
+  if (snapshots) snapshots->finish();
   const column::Observables obs = column::compute_observables(rec);
   printer.reset();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -212,6 +229,9 @@ void run_simulate(const SimulateOptions& o) {
   for (double t : obs.slice_arrival_time_s) s << ' ' << (std::isfinite(t) ? fmt(1e3 * t, "%.3f") : std::string("-"));
   s << "\n";
   if (!o.out.empty()) s << "Output    " << o.out << "\n";
+  if (snapshots)
+    s << "Snapshots " << snapshots->frames() << " frames in " << snapshot_path(o.out) << " (open "
+      << column::SnapshotWriter::xdmf_path_for(snapshot_path(o.out)) << " in ParaView)\n";
   s << "Wall time " << fmt(wall, "%.1f") << " s\n";
   std::cout << s.str();
 }

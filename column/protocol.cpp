@@ -441,12 +441,14 @@ SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& pr
   const double g = pr.gravity_m_s2;
 
   // 1. Settle under gravity beneath the piston: at least settle_time_s, then on
-  // until the grains are quiet (kinetic energy below 1e-7 of the column's weight
-  // times its height), up to eight times settle_time_s.
+  // until the grains are quiet (kinetic energy below 1e-6 of the column's weight
+  // times its height), up to twice settle_time_s. (The release of gravity that
+  // follows goes on dissipating; rattlers alone can keep a random column above
+  // any stricter limit for a long time.)
   runner.run(Phase::settle, pr.settle_time_s, [](double) { return false; });
-  const double quiet = 1e-7 * m_col * std::max(g, 1.0) * column.top_z;
-  const double chunk = std::max(0.02, 0.25 * pr.settle_time_s);
-  for (int extra = 0; extra < 28 && EnergyProbe::sample(sim).kinetic > quiet; ++extra)
+  const double quiet = 1e-6 * m_col * std::max(g, 1.0) * column.top_z;
+  const double chunk = std::max(0.01, 0.25 * pr.settle_time_s);
+  for (int extra = 0; extra < 4 && EnergyProbe::sample(sim).kinetic > quiet; ++extra)
     runner.run(Phase::settle, chunk, [](double) { return false; });
   log.done(Phase::settle);
 
@@ -499,7 +501,8 @@ SettledColumn repressurize(const ColumnScene& scene, const SettledColumn& from, 
   return out;
 }
 
-WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, const ProgressCallback& progress) {
+WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, const ProgressCallback& progress,
+                    const SnapshotCallback& snapshot) {
   const auto start = Clock::now();
   const ProtocolSpec& pr = scene.protocol;
   Simulation sim(settled.settings, settled.state);
@@ -579,11 +582,16 @@ WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, cons
     rec.budget_residual_j.push_back((b.mechanical() - mech0) - (b.work() - work0));
   };
   sample();
+  // Snapshots on their own clock, rounded to whole samples.
+  const long snapshot_every =
+      std::max(1L, std::lround(scene.probes.snapshot_interval_s / pr.sample_interval_s));
+  if (snapshot) snapshot(0.0, sim.particles());
   const long samples = std::lround(pr.record_s / pr.sample_interval_s);
   auto last_report = Clock::now();
   for (long k = 0; k < samples; ++k) {
     sim.run(per_sample);
     sample();
+    if (snapshot && (k + 1) % snapshot_every == 0) snapshot(rec.time_s.back(), sim.particles());
     if (progress && Clock::now() - last_report > std::chrono::milliseconds(200)) {
       progress(Progress{Phase::record, rec.time_s.back(), pr.record_s, sim.step_count(), dt, seconds_since(start)});
       last_report = Clock::now();

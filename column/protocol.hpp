@@ -112,8 +112,12 @@ SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& pr
 /// then relax and wait as in settle_column. Saves the settling under gravity.
 SettledColumn repressurize(const ColumnScene& scene, const SettledColumn& from, const ProgressCallback& progress = {});
 
+/// Receives the grains at the kick and every snapshot interval after it.
+using SnapshotCallback = std::function<void(double time_after_kick_s, const dem::ParticleStore&)>;
+
 /// Kicks and records (phase record), starting from a settled column.
-WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, const ProgressCallback& progress = {});
+WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, const ProgressCallback& progress = {},
+                    const SnapshotCallback& snapshot = {});
 
 /// A report on the network of a simulation now.
 PackingReport report_packing(const dem::Simulation& sim, const ColumnScene& scene);

@@ -7,8 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake git pkg-config
   libeigen3-dev libhdf5-dev libcli11-dev libgtest-dev libgmock-dev libtomlplusplus-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
-  python3 python3-matplotlib python3-h5py
-  clang libclang-rt-14-dev)
+  python3 python3-matplotlib python3-h5py)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Sets up (tools/setup.sh), then runs the whole test suite twice: on the
-# optimised build, and on a build with AddressSanitizer and
-# UndefinedBehaviorSanitizer (build/asan). Exits non-zero on any failure.
+# Sets up (tools/setup.sh), then runs the whole test suite on the optimised
+# build, and every test not labelled `long` (the column and sweep runs, which
+# would take a quarter of an hour under the sanitizers on two cores; the core,
+# io, fits and mission tests all run) again on a build with AddressSanitizer
+# and UndefinedBehaviorSanitizer (build/asan). Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
@@ -11,10 +13,12 @@ echo "== tests: release build"
 ctest --test-dir build/release --output-on-failure -j"$jobs"
 
 echo "== tests: ASan + UBSan build"
-cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DREGOSEIS_SANITIZE=ON -DREGOSEIS_BUILD_BENCH=OFF
+# -O1 -g1 without NDEBUG: asserts on, line numbers in reports, a quick compile.
+cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DREGOSEIS_SANITIZE=ON -DREGOSEIS_BUILD_BENCH=OFF
 cmake --build build/asan -j"$jobs"
 # halt_on_error: a sanitizer report fails the test that caused it.
 ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 900
+  ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 900 --label-exclude long
 echo "== all tests passed"
