@@ -9,10 +9,10 @@ cd "$(dirname "$0")/.."
 tools/setup.sh
 
 jobs=$(nproc)
-echo "== tests: release build"
+echo "== tests: release build (set-up and build took ${SECONDS} s)"
 ctest --test-dir build/release --output-on-failure -j"$jobs"
 
-echo "== tests: ASan + UBSan build"
+echo "== tests: ASan + UBSan build (${SECONDS} s so far)"
 # -O1 -g1 without NDEBUG: asserts on, line numbers in reports, a quick compile.
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DREGOSEIS_SANITIZE=ON -DREGOSEIS_BUILD_BENCH=OFF
@@ -21,4 +21,4 @@ cmake --build build/asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 900 --label-exclude long
-echo "== all tests passed"
+echo "== all tests passed (${SECONDS} s in all)"
