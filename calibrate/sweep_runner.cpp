@@ -82,15 +82,15 @@ std::size_t run_sweep(const Sweep& s, const CaseStore& store, const SweepOptions
           settled = std::move(cached);
         } else {
           report(c.id + ": " + (first ? "settling" : "repressurizing"));
-          settled = first ? column::settle_column(scene, o.column_progress)
-                          : column::repressurize(scene, *settled, o.column_progress);
+          settled = first ? column::settle_column(scene, o.column_progress, o.control)
+                          : column::repressurize(scene, *settled, o.column_progress, o.control);
           if (o.use_cache) cache.store(scene, *settled, hist);
         }
         settled_pressure = c.pressure;
       }
       if (store.has(c.id)) continue;
       report(c.id + ": wave");
-      const column::WaveRecord rec = column::run_wave(scene, *settled, o.column_progress);
+      const column::WaveRecord rec = column::run_wave(scene, *settled, o.column_progress, {}, o.control);
       StoredCase sc;
       sc.id = c.id;
       sc.result = case_result(s, c, *settled, rec);

@@ -24,6 +24,9 @@ struct SweepOptions {
   int rank = 0, ranks = 1;
   std::function<void(const SweepProgress&)> progress;
   column::ProgressCallback column_progress;
+  /// Stop requests interrupt the case in progress (Interrupted); the cases
+  /// already stored are kept and --resume runs the rest.
+  column::RunControl control;
 };
 
 /// The column result as the fits see it.

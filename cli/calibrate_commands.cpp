@@ -18,6 +18,7 @@
 #include "calibrate/sweep.hpp"
 #include "calibrate/sweep_runner.hpp"
 #include "cli/commands.hpp"
+#include "cli/stop_signals.hpp"
 #include "common/errors.hpp"
 #include "common/provenance.hpp"
 #include "io/atomic_file.hpp"
@@ -101,6 +102,12 @@ void run_calibrate(const CalibrateOptions& o) {
       std::fprintf(stderr, "%s[rank %d/%d] cases %zu of %zu, %.0f s, ETA %s: %-40s%s", tty ? "\r" : "", r.rank,
                    r.ranks, p.done, p.total, p.wall_s, eta, p.current.c_str(), tty ? "" : "\n");
     };
+    // SIGINT/SIGTERM stop the case in progress between two steps; the stored
+    // cases (and the settled packings in the cache) are kept.
+    install_stop_signals();
+    so.control.stop_requested = [] { return stop_requested(); };
+    so.control.resume_hint = "the finished cases are kept in " + store_dir +
+                             "; run the same command with --resume to run the rest";
     calibrate::run_sweep(sweep, store, so);
     if (tty) std::fprintf(stderr, "\n");
   }

@@ -14,6 +14,8 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/stop_signals.hpp"
+#include "column/checkpoint_file.hpp"
 #include "column/observables.hpp"
 #include "column/protocol.hpp"
 #include "column/run_file.hpp"
@@ -37,7 +39,31 @@ struct SimulateOptions {
   std::string cache_dir;
   bool no_cache = false;
   int threads = 0;
+  std::string checkpoint;             // default: beside --out, else in the working folder
+  double checkpoint_interval_s = 300;
+  bool resume = false;
 };
+
+/// run.h5 -> run.checkpoint.h5; without --out, regoseis.checkpoint.h5 here.
+std::string checkpoint_path(const SimulateOptions& o) {
+  if (!o.checkpoint.empty()) return o.checkpoint;
+  if (o.out.empty()) return "regoseis.checkpoint.h5";
+  std::filesystem::path p(o.out);
+  return (p.parent_path() / (p.stem().string() + ".checkpoint.h5")).string();
+}
+
+/// The command that continues an interrupted run.
+std::string resume_command(const SimulateOptions& o, const std::string& checkpoint) {
+  std::ostringstream c;
+  c << "regoseis simulate " << o.scene;
+  if (o.pressure_pa) c << " --pressure-pa " << format_value(*o.pressure_pa);
+  if (o.kick_m_s) c << " --kick-m-s " << format_value(*o.kick_m_s);
+  if (!o.out.empty()) c << " --out " << o.out;
+  if (o.overwrite) c << " --overwrite";
+  if (o.threads > 0) c << " --threads " << o.threads;
+  c << " --checkpoint " << checkpoint << " --resume";
+  return c.str();
+}
 
 /// Progress on stderr: a rewritten line with an ETA on a terminal, a plain line
 /// every ten seconds otherwise (logs, CI).
@@ -104,6 +130,24 @@ void run_simulate(const SimulateOptions& o) {
   if (scene.probes.snapshots && o.out.empty())
     throw ConfigError("effects.snapshots", "--out FILE when snapshots are on (they go beside it)", "no --out");
 
+  // A stop request (SIGINT, SIGTERM) ends the run between two steps with a
+  // checkpoint; periodic checkpoints bound what a kill -9 loses.
+  const std::string ck_path = checkpoint_path(o);
+  std::optional<column::Checkpoint> resume_from;
+  if (o.resume) {
+    if (!std::filesystem::exists(ck_path))
+      throw IoError(ck_path, "there is no checkpoint to resume from", "run without --resume, or name it with --checkpoint");
+    resume_from = column::read_checkpoint(ck_path, scene);
+  }
+  install_stop_signals();
+  column::RunControl control;
+  control.stop_requested = [] { return stop_requested(); };
+  control.checkpoint_interval_s = o.checkpoint_interval_s > 0 ? o.checkpoint_interval_s : 1e300;
+  control.save_checkpoint = [&ck_path, &scene](const column::Checkpoint& ck) {
+    column::write_checkpoint(ck_path, scene, ck);
+  };
+  control.resume_hint = "to continue: " + resume_command(o, ck_path);
+
   auto printer = std::make_shared<ProgressPrinter>();
   column::ProgressCallback progress = [printer](const column::Progress& p) { (*printer)(p); };
   const auto t0 = std::chrono::steady_clock::now();
@@ -111,12 +155,12 @@ void run_simulate(const SimulateOptions& o) {
   const column::PackingCache cache(o.cache_dir.empty() ? column::default_cache_dir() : o.cache_dir);
   std::optional<column::SettledColumn> settled;
   bool from_cache = false;
-  if (!o.no_cache) {
+  if (!o.no_cache && !resume_from) {
     settled = cache.load(scene);
     from_cache = settled.has_value();
   }
   if (!settled) {
-    settled = column::settle_column(scene, progress);
+    settled = column::settle_column(scene, progress, control, resume_from ? &*resume_from : nullptr);
     if (!o.no_cache) cache.store(scene, *settled);
   }
   std::unique_ptr<column::SnapshotWriter> snapshots;
@@ -125,7 +169,7 @@ void run_simulate(const SimulateOptions& o) {
     snapshots = std::make_unique<column::SnapshotWriter>(snapshot_path(o.out), o.overwrite);
     snap = [&snapshots](double t, const dem::ParticleStore& p) { snapshots->write(t, p); };
   }
-  const column::WaveRecord rec = column::run_wave(scene, *settled, progress, snap);
+  const column::WaveRecord rec = column::run_wave(scene, *settled, progress, snap, control);
   if (snapshots) snapshots->finish();
   const column::Observables obs = column::compute_observables(rec);
   printer.reset();
@@ -134,6 +178,9 @@ void run_simulate(const SimulateOptions& o) {
   column::RunProvenance prov{build_info().version, build_info().git_commit, utc_timestamp(), omp_get_max_threads(),
                              from_cache, column::packing_key(scene)};
   if (!o.out.empty()) column::write_run_file(o.out, scene, *settled, rec, obs, prov, o.overwrite);
+  // The run is complete: its checkpoint has served.
+  std::error_code ec;
+  std::filesystem::remove(ck_path, ec);
 
   const column::PackingReport& r = settled->report;
   const std::size_t grains = settled->state.particles.size();
@@ -250,6 +297,13 @@ void add_column_commands(CLI::App& app) {
   sim->add_option("--cache-dir", o->cache_dir, "Settled-packing cache folder (default ~/.cache/regoseis/packings)");
   sim->add_flag("--no-cache", o->no_cache, "Settle anew and store nothing");
   sim->add_option("--threads", o->threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
+  sim->add_option("--checkpoint", o->checkpoint,
+                  "Checkpoint file (default: beside --out as NAME.checkpoint.h5, else ./regoseis.checkpoint.h5)");
+  sim->add_option("--checkpoint-interval-s", o->checkpoint_interval_s,
+                  "Wall seconds between periodic checkpoints (default 300; 0: only when stopped)")
+      ->check(CLI::NonNegativeNumber);
+  sim->add_flag("--resume", o->resume,
+                "Continue from the checkpoint of an interrupted run (SIGINT/SIGTERM write one and exit with 75)");
   sim->callback([o] { run_simulate(*o); });
 }
 

@@ -107,35 +107,80 @@ class QuietStepper {
   double r_min_ = 0, m_min_ = 0, kn_min_ = 0, floor_ = 0, ceiling_ = 0;
 };
 
+/// Polls the caller's stop request after every step, saves periodic
+/// checkpoints, and on a stop saves one and throws Interrupted. The protocol
+/// calls poll() only where the cursor describes the state exactly (between
+/// steps, after the phase's own check).
+class Steering {
+ public:
+  Steering(const RunControl& control, Clock::time_point start) : c_(control), start_(start), last_save_(start) {}
+  void poll(const Simulation& sim, ProtocolCursor& cur) {
+    const bool stop = c_.stop_requested && c_.stop_requested();
+    if (!stop && !(c_.save_checkpoint && seconds_since(last_save_) > c_.checkpoint_interval_s)) return;
+    if (c_.save_checkpoint) {
+      save(sim, cur);
+      last_save_ = Clock::now();
+    }
+    if (stop) interrupt(sim.step_count(), cur.phase, c_.save_checkpoint != nullptr);
+  }
+  void save(const Simulation& sim, const ProtocolCursor& cur) const {
+    Checkpoint ck{cur, sim.settings(), sim.state()};
+    ck.cursor.wall_before_s = cur.wall_before_s + seconds_since(start_);
+    c_.save_checkpoint(ck);
+  }
+  [[noreturn]] void interrupt(std::int64_t step, Phase phase, bool saved) const {
+    std::string msg = std::string("stopped on request in phase ") + phase_name(phase) + " after step " +
+                      std::to_string(step);
+    msg += saved ? "; checkpoint written" : "; nothing of this run was kept";
+    if (!c_.resume_hint.empty()) msg += "; " + c_.resume_hint;
+    throw Interrupted(msg);
+  }
+  bool stop_requested() const { return c_.stop_requested && c_.stop_requested(); }
+  bool saves() const { return c_.save_checkpoint != nullptr; }
+
+ private:
+  const RunControl& c_;
+  Clock::time_point start_, last_save_;
+};
+
 struct PhaseRunner {
   Simulation& sim;
   const ColumnScene& scene;
   const ProgressCallback& progress;
   Clock::time_point start;
   QuietStepper stepper;
+  ProtocolCursor& cur;
+  Steering& steering;
 
   /// Advances `duration` of simulated time in quiet steps, calling `each` (with
   /// the phase time) every `check_every` steps; stops early when it returns true.
+  /// The loop's counters live in the cursor, so a resumed loop goes on exactly.
   template <class Each>
   double run(Phase phase, double duration, Each&& each, int check_every = 50) {
-    const double t0 = sim.time();
-    double dt = sim.settings().time_step_s;
-    int count = 0;
+    if (!cur.loop_active) {
+      cur.loop_active = true;
+      cur.loop_start_s = sim.time();
+      cur.loop_dt_s = sim.settings().time_step_s;
+      cur.loop_count = 0;
+    }
+    const double t0 = cur.loop_start_s;
     auto last_report = Clock::now();
     while (sim.time() - t0 < duration) {
-      if (count % 20 == 0 && scene.numerics.adaptive_quiet_steps) {
-        dt = stepper.choose(sim, dt);
-        sim.set_time_step(std::min(dt, std::max(duration - (sim.time() - t0), 1e-12)));
+      if (cur.loop_count % 20 == 0 && scene.numerics.adaptive_quiet_steps) {
+        cur.loop_dt_s = stepper.choose(sim, cur.loop_dt_s);
+        sim.set_time_step(std::min(cur.loop_dt_s, std::max(duration - (sim.time() - t0), 1e-12)));
       }
       sim.step();
-      ++count;
-      if (count % check_every == 0 && each(sim.time() - t0)) break;
+      ++cur.loop_count;
+      if (cur.loop_count % check_every == 0 && each(sim.time() - t0)) break;
+      steering.poll(sim, cur);
       if (progress && Clock::now() - last_report > std::chrono::milliseconds(200)) {
         progress(Progress{phase, sim.time() - t0, duration, sim.step_count(), sim.settings().time_step_s,
-                          seconds_since(start)});
+                          cur.wall_before_s + seconds_since(start)});
         last_report = Clock::now();
       }
     }
+    cur.loop_active = false;
     return sim.time() - t0;
   }
 };
@@ -248,10 +293,6 @@ namespace {
 /// 2 sqrt(K (M + m_col/3)) with K = A C / H, and the transit time H / c. A
 /// crystal formula overestimates a random packing's stiffness many times over;
 /// these follow the packing as it is.
-struct ColumnModes {
-  double lowest_rad_s, piston_critical_n_s_m, transit_s;
-};
-
 ColumnModes measured_modes(const Simulation& sim, double m_col, double m_piston) {
   const ParticleStore& p = sim.particles();
   const NeighborList& nl = sim.neighbors();
@@ -278,28 +319,35 @@ ColumnModes measured_modes(const Simulation& sim, double m_col, double m_piston)
 
 namespace {
 
-/// The phases of one settling, with what they took.
+/// The phases of one settling, with what they took (kept in the cursor; the
+/// wall time of a resumed phase counts from the resume).
 class PhaseLog {
  public:
-  PhaseLog(const Simulation& sim, const ColumnScene& scene) : sim_(sim), scene_(scene) { mark(); }
-  void done(Phase ph) {
-    const PackingReport r = report_packing(sim_, scene_);
-    phases.push_back(PhaseStats{ph, sim_.time() - t_, sim_.step_count() - n_, seconds_since(w_), r.kinetic_energy_j,
-                                r.coordination, r.top_pressure_pa, r.bottom_pressure_pa});
-    mark();
+  PhaseLog(const Simulation& sim, const ColumnScene& scene, ProtocolCursor& cur, bool fresh)
+      : sim_(sim), scene_(scene), cur_(cur) {
+    if (fresh) mark();
+    w_ = Clock::now();
   }
-  std::vector<PhaseStats> phases;
+  /// Ends phase `ph` and moves the cursor to `next`.
+  void done(Phase ph, Phase next) {
+    const PackingReport r = report_packing(sim_, scene_);
+    cur_.phases.push_back(PhaseStats{ph, sim_.time() - cur_.log_time_s, sim_.step_count() - cur_.log_step,
+                                     seconds_since(w_), r.kinetic_energy_j, r.coordination, r.top_pressure_pa,
+                                     r.bottom_pressure_pa});
+    mark();
+    w_ = Clock::now();
+    cur_.phase = next;
+    cur_.entered = false;
+  }
 
  private:
   void mark() {
-    t_ = sim_.time();
-    n_ = sim_.step_count();
-    w_ = Clock::now();
+    cur_.log_time_s = sim_.time();
+    cur_.log_step = sim_.step_count();
   }
   const Simulation& sim_;
   const ColumnScene& scene_;
-  double t_ = 0;
-  std::int64_t n_ = 0;
+  ProtocolCursor& cur_;
   Clock::time_point w_;
 };
 
@@ -308,17 +356,13 @@ class PhaseLog {
 /// of the lowest mode, and piston_damping_fraction of the piston's critical damping.
 class Dissipation {
  public:
-  Dissipation(Simulation& sim, const ColumnScene& scene, double m_col, double m_piston)
-      : sim_(sim), pr_(scene.protocol), m_col_(m_col), m_piston_(m_piston) {
-    modes_ = measured_modes(sim, m_col, m_piston);
-    step_ = sim.step_count();
+  Dissipation(Simulation& sim, const ColumnScene& scene, ProtocolCursor& cur)
+      : sim_(sim), pr_(scene.protocol), cur_(cur) {
+    if (!cur_.modes_valid) measure();
   }
   const ColumnModes& modes() {
-    if (sim_.step_count() - step_ >= 200) {
-      modes_ = measured_modes(sim_, m_col_, m_piston_);
-      step_ = sim_.step_count();
-    }
-    return modes_;
+    if (sim_.step_count() - cur_.modes_step >= 200) measure();
+    return cur_.modes;
   }
   /// Piston at `pressure`; its weight on or off; drag and damping from the modes.
   void apply(double pressure, bool weight) {
@@ -332,89 +376,111 @@ class Dissipation {
   }
 
  private:
+  void measure() {
+    cur_.modes = measured_modes(sim_, cur_.column_mass_kg, cur_.piston_mass_kg);
+    cur_.modes_step = sim_.step_count();
+    cur_.modes_valid = true;
+  }
   Simulation& sim_;
   const ProtocolSpec& pr_;
-  double m_col_, m_piston_;
-  ColumnModes modes_{};
-  std::int64_t step_ = 0;
+  ProtocolCursor& cur_;
 };
 
 /// Steps 3 to 5 of the protocol, from a column loaded at p_start without
 /// gravity: the piston pressure goes to P quasi-statically (ln P moves by one
 /// e-fold per pressure_ramp_transits column transits, down or up), the column
-/// relaxes at P until steady, then waits at the wave's restitution.
+/// relaxes at P until steady, then waits at the wave's restitution. Each phase
+/// sets itself up once (cursor.entered) and resumes mid-loop from the cursor.
 void bring_to_pressure(Simulation& sim, const ColumnScene& scene, PhaseRunner& runner, Dissipation& dissipation,
-                       PhaseLog& log, double p_start) {
+                       PhaseLog& log) {
   const ProtocolSpec& pr = scene.protocol;
+  ProtocolCursor& cur = runner.cur;
   const double target = pr.overburden_pa;
-  double p_now = p_start;
-  dissipation.apply(p_now, false);
-  if (std::fabs(std::log(p_start / target)) > 1e-4) {
-    const double direction = p_start > target ? -1.0 : 1.0;
-    double last = sim.time();
-    runner.run(
-        Phase::decompress, 1e9,
-        [&](double) {
-          const double elapsed = sim.time() - last;
-          last = sim.time();
-          const double tau = pr.pressure_ramp_transits * dissipation.modes().transit_s;
-          p_now *= std::exp(direction * elapsed / tau);
-          const bool there = direction < 0 ? p_now <= target : p_now >= target;
-          if (there) p_now = target;
-          dissipation.apply(p_now, false);
-          return there;
-        },
-        10);
+  if (cur.phase == Phase::decompress) {
+    if (!cur.entered) {
+      cur.entered = true;
+      cur.pressure_now_pa = cur.start_pressure_pa;
+      cur.last_update_s = sim.time();
+      dissipation.apply(cur.pressure_now_pa, false);
+    }
+    if (std::fabs(std::log(cur.start_pressure_pa / target)) > 1e-4) {
+      const double direction = cur.start_pressure_pa > target ? -1.0 : 1.0;
+      runner.run(
+          Phase::decompress, 1e9,
+          [&](double) {
+            const double elapsed = sim.time() - cur.last_update_s;
+            cur.last_update_s = sim.time();
+            const double tau = pr.pressure_ramp_transits * dissipation.modes().transit_s;
+            cur.pressure_now_pa *= std::exp(direction * elapsed / tau);
+            const bool there = direction < 0 ? cur.pressure_now_pa <= target : cur.pressure_now_pa >= target;
+            if (there) cur.pressure_now_pa = target;
+            dissipation.apply(cur.pressure_now_pa, false);
+            return there;
+          },
+          10);
+    }
+    dissipation.apply(target, false);
+    log.done(Phase::decompress, Phase::relax);
   }
-  dissipation.apply(target, false);
-  log.done(Phase::decompress);
 
   // Relax at P until steady and jammed (three checks in a row, one per transit
   // time), or give up after relax_max_s and say so.
-  int steady_checks = 0;
-  const double check_interval = std::max(5e-4, dissipation.modes().transit_s);
-  double next_check = 0;
-  runner.run(Phase::relax, pr.relax_max_s, [&](double t) {
-    if (t < next_check) return false;
-    next_check = t + check_interval;
-    steady_checks = report_packing(sim, scene).steady ? steady_checks + 1 : 0;
-    return steady_checks >= 3;
-  });
-  log.done(Phase::relax);
+  if (cur.phase == Phase::relax) {
+    if (!cur.entered) {
+      cur.entered = true;
+      cur.steady_checks = 0;
+      cur.check_interval_s = std::max(5e-4, dissipation.modes().transit_s);
+      cur.next_check_s = 0;
+    }
+    runner.run(Phase::relax, pr.relax_max_s, [&](double t) {
+      if (t < cur.next_check_s) return false;
+      cur.next_check_s = t + cur.check_interval_s;
+      cur.steady_checks = report_packing(sim, scene).steady ? cur.steady_checks + 1 : 0;
+      return cur.steady_checks >= 3;
+    });
+    log.done(Phase::relax, Phase::wait);
+  }
 
   // Drag off, the wave's restitution, wait. The piston keeps its damping: it
   // stands for the overburden above the column. (A random column near its
   // isostatic limit may creep in the wait at the lowest pressures, the drag no
   // longer holding it: the report before the kick says so.)
-  sim.set_background_damping(0.0);
-  sim.set_contact_model(scene.contact_model(scene.contact.wave_restitution, false));
-  runner.run(Phase::wait, pr.wait_s, [](double) { return false; });
-  log.done(Phase::wait);
+  if (cur.phase == Phase::wait) {
+    if (!cur.entered) {
+      cur.entered = true;
+      sim.set_background_damping(0.0);
+      sim.set_contact_model(scene.contact_model(scene.contact.wave_restitution, false));
+    }
+    runner.run(Phase::wait, pr.wait_s, [](double) { return false; });
+    log.done(Phase::wait, Phase::record);
+    dissipation.modes();  // the piston's critical damping at the kick, for the record
+  }
 }
 
-SettledColumn finish(const Simulation& sim, const ColumnScene& scene, PhaseLog& log, Clock::time_point start,
-                     double m_piston, Dissipation& dissipation) {
+SettledColumn finish(const Simulation& sim, const ColumnScene& scene, const ProtocolCursor& cur,
+                     Clock::time_point start) {
   SettledColumn out;
   out.settings = sim.settings();
   out.state = sim.state();
   out.report = report_packing(sim, scene);
-  out.settle_wall_time_s = seconds_since(start);
+  out.settle_wall_time_s = cur.wall_before_s + seconds_since(start);
   out.settle_steps = sim.step_count();
-  out.piston_mass_kg = m_piston;
-  out.piston_damping_n_s_m = dissipation.modes().piston_critical_n_s_m;
-  out.phases = std::move(log.phases);
+  out.piston_mass_kg = cur.piston_mass_kg;
+  out.piston_damping_n_s_m = cur.modes.piston_critical_n_s_m;
+  out.phases = cur.phases;
   return out;
 }
 
 }  // namespace
 
-SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& progress) {
-  const auto start = Clock::now();
+namespace {
+
+/// The simulation a protocol starts with: the scene's initial column at the
+/// settling restitution, under gravity, beneath the falling lid.
+Simulation initial_simulation(const ColumnScene& scene, ProtocolCursor& cur) {
   InitialColumn column = build_initial_column(scene);
   const PistonChoice piston = choose_piston(scene, column);
   const ProtocolSpec& pr = scene.protocol;
-  const double area = column.lx * column.ly;
-
   SimulationSettings s;
   s.contact = scene.contact_model(scene.contact.settle_restitution, false);
   s.domain.lx = column.lx;
@@ -434,23 +500,50 @@ SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& pr
   // speed g/c) and leave the column loose.
   s.background_damping = pr.settle_drag_per_s;
   s.time_step_s = automatic_time_step(column.grains, scene.material, 1.0, scene.numerics.time_step_fraction).time_step_s;
-  Simulation sim(s, column.grains);
-  PhaseRunner runner{sim, scene, progress, start, QuietStepper(scene, sim.particles())};
-  PhaseLog log(sim, scene);
-  const double m_col = total_mass(sim.particles());
+  Simulation sim(s, std::move(column.grains));
+  cur = ProtocolCursor{};
+  cur.column_mass_kg = total_mass(sim.particles());  // in the simulation's order, as summed before
+  cur.piston_mass_kg = piston.mass_kg;
+  cur.initial_top_m = column.top_z;
+  cur.start_pressure_pa = pr.overburden_pa;
+  return sim;
+}
+
+}  // namespace
+
+SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& progress, const RunControl& control,
+                            const Checkpoint* resume) {
+  const auto start = Clock::now();
+  ProtocolCursor cur;
+  Simulation sim = resume ? Simulation(resume->settings, resume->state) : initial_simulation(scene, cur);
+  if (resume) cur = resume->cursor;
+  Steering steering(control, start);
+  PhaseRunner runner{sim, scene, progress, start, QuietStepper(scene, sim.particles()), cur, steering};
+  PhaseLog log(sim, scene, cur, resume == nullptr);
+  const ProtocolSpec& pr = scene.protocol;
+  const double area = sim.domain().area();
+  const double m_col = cur.column_mass_kg;
   const double g = pr.gravity_m_s2;
 
   // 1. Settle under gravity beneath the piston: at least settle_time_s, then on
   // until the grains are quiet (kinetic energy below 1e-6 of the column's weight
   // times its height), up to twice settle_time_s. (The release of gravity that
   // follows goes on dissipating; rattlers alone can keep a random column above
-  // any stricter limit for a long time.)
-  runner.run(Phase::settle, pr.settle_time_s, [](double) { return false; });
-  const double quiet = 1e-6 * m_col * std::max(g, 1.0) * column.top_z;
-  const double chunk = std::max(0.01, 0.25 * pr.settle_time_s);
-  for (int extra = 0; extra < 4 && EnergyProbe::sample(sim).kinetic > quiet; ++extra)
-    runner.run(Phase::settle, chunk, [](double) { return false; });
-  log.done(Phase::settle);
+  // any stricter limit for a long time.) A chunk interrupted mid-way is finished
+  // on resume before the energy is looked at again.
+  if (cur.phase == Phase::settle) {
+    if (cur.settle_stage == 0) {
+      runner.run(Phase::settle, pr.settle_time_s, [](double) { return false; });
+      cur.settle_stage = 1;
+    }
+    const double quiet = 1e-6 * m_col * std::max(g, 1.0) * cur.initial_top_m;
+    const double chunk = std::max(0.01, 0.25 * pr.settle_time_s);
+    while (cur.settle_stage <= 4 && (cur.loop_active || EnergyProbe::sample(sim).kinetic > quiet)) {
+      runner.run(Phase::settle, chunk, [](double) { return false; });
+      ++cur.settle_stage;
+    }
+    log.done(Phase::settle, Phase::ramp);
+  }
 
   // 2. Release gravity slowly: g decays exponentially, one e-fold per
   // pressure_ramp_transits column transit times at the column's mean pressure
@@ -460,49 +553,85 @@ SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& pr
   // of the weight to the piston compressed it tenfold and broke the network).
   // Released at once, the stored compression launches the grains and at low P
   // the column flies apart (coordination ~0, as seen in LAMMPS).
-  Dissipation dissipation(sim, scene, m_col, piston.mass_kg);
-  if (g > 0) {
-    double g_now = g, last = sim.time();
-    const double weight_per_area = (0.5 * m_col + piston.mass_kg) / area;
-    runner.run(
-        Phase::ramp, 1e9,
-        [&](double) {
-          const double elapsed = sim.time() - last;
-          last = sim.time();
-          const double tau = pr.pressure_ramp_transits * dissipation.modes().transit_s;
-          g_now *= std::exp(-elapsed / tau);
-          const bool gone = weight_per_area * g_now < 1e-3 * pr.overburden_pa || g_now < 1e-9 * g;
-          if (gone) g_now = 0;
-          sim.set_gravity(Vec3{0, 0, -g_now});
-          dissipation.apply(pr.overburden_pa, !gone);
-          return gone;
-        },
-        10);
+  Dissipation dissipation(sim, scene, cur);
+  if (cur.phase == Phase::ramp) {
+    if (!cur.entered) {
+      cur.entered = true;
+      cur.gravity_now_m_s2 = g;
+      cur.last_update_s = sim.time();
+    }
+    if (g > 0) {
+      const double weight_per_area = (0.5 * m_col + cur.piston_mass_kg) / area;
+      runner.run(
+          Phase::ramp, 1e9,
+          [&](double) {
+            const double elapsed = sim.time() - cur.last_update_s;
+            cur.last_update_s = sim.time();
+            const double tau = pr.pressure_ramp_transits * dissipation.modes().transit_s;
+            cur.gravity_now_m_s2 *= std::exp(-elapsed / tau);
+            const bool gone = weight_per_area * cur.gravity_now_m_s2 < 1e-3 * pr.overburden_pa ||
+                              cur.gravity_now_m_s2 < 1e-9 * g;
+            if (gone) cur.gravity_now_m_s2 = 0;
+            sim.set_gravity(Vec3{0, 0, -cur.gravity_now_m_s2});
+            dissipation.apply(pr.overburden_pa, !gone);
+            return gone;
+          },
+          10);
+    }
+    sim.set_gravity(Vec3{0, 0, 0});
+    log.done(Phase::ramp, Phase::decompress);
   }
-  sim.set_gravity(Vec3{0, 0, 0});
-  log.done(Phase::ramp);
 
-  // 3-5. To P, relax, wait.
-  bring_to_pressure(sim, scene, runner, dissipation, log, pr.overburden_pa);
-  return finish(sim, scene, log, start, piston.mass_kg, dissipation);
+  // 3-5. To P (already there: the decompression is empty), relax, wait.
+  bring_to_pressure(sim, scene, runner, dissipation, log);
+  return finish(sim, scene, cur, start);
 }
 
-SettledColumn repressurize(const ColumnScene& scene, const SettledColumn& from, const ProgressCallback& progress) {
+SettledColumn repressurize(const ColumnScene& scene, const SettledColumn& from, const ProgressCallback& progress,
+                           const RunControl& control) {
   const auto start = Clock::now();
   Simulation sim(from.settings, from.state);
   // Back to the settling restitution for the pressure change and the relaxation.
   sim.set_contact_model(scene.contact_model(scene.contact.settle_restitution, false));
-  PhaseRunner runner{sim, scene, progress, start, QuietStepper(scene, sim.particles())};
-  PhaseLog log(sim, scene);
-  Dissipation dissipation(sim, scene, total_mass(sim.particles()), from.piston_mass_kg);
-  bring_to_pressure(sim, scene, runner, dissipation, log, from.state.top.piston.pressure_pa);
-  SettledColumn out = finish(sim, scene, log, start, from.piston_mass_kg, dissipation);
+  ProtocolCursor cur;
+  cur.phase = Phase::decompress;
+  cur.column_mass_kg = total_mass(sim.particles());
+  cur.piston_mass_kg = from.piston_mass_kg;
+  cur.start_pressure_pa = from.state.top.piston.pressure_pa;
+  // A path step is not checkpointed: stopped, it is rerun from the cached
+  // packing it started from.
+  RunControl stop_only;
+  stop_only.stop_requested = control.stop_requested;
+  stop_only.resume_hint = control.resume_hint;
+  Steering steering(stop_only, start);
+  PhaseRunner runner{sim, scene, progress, start, QuietStepper(scene, sim.particles()), cur, steering};
+  PhaseLog log(sim, scene, cur, true);
+  Dissipation dissipation(sim, scene, cur);
+  bring_to_pressure(sim, scene, runner, dissipation, log);
+  SettledColumn out = finish(sim, scene, cur, start);
   out.settle_steps = sim.step_count() - from.state.step;
   return out;
 }
 
+Checkpoint record_checkpoint(const SettledColumn& settled) {
+  Checkpoint ck;
+  ck.settings = settled.settings;
+  ck.state = settled.state;
+  ProtocolCursor& c = ck.cursor;
+  c.phase = Phase::record;
+  c.column_mass_kg = total_mass(settled.state.particles);
+  c.piston_mass_kg = settled.piston_mass_kg;
+  c.modes_valid = true;
+  c.modes.piston_critical_n_s_m = settled.piston_damping_n_s_m;
+  c.phases = settled.phases;
+  c.log_time_s = settled.state.time_s;
+  c.log_step = settled.state.step;
+  c.wall_before_s = settled.settle_wall_time_s;
+  return ck;
+}
+
 WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, const ProgressCallback& progress,
-                    const SnapshotCallback& snapshot) {
+                    const SnapshotCallback& snapshot, const RunControl& control) {
   const auto start = Clock::now();
   const ProtocolSpec& pr = scene.protocol;
   Simulation sim(settled.settings, settled.state);
@@ -588,8 +717,15 @@ WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, cons
   if (snapshot) snapshot(0.0, sim.particles());
   const long samples = std::lround(pr.record_s / pr.sample_interval_s);
   auto last_report = Clock::now();
+  const Steering steering(control, start);
   for (long k = 0; k < samples; ++k) {
-    sim.run(per_sample);
+    for (long j = 0; j < per_sample; ++j) {
+      sim.step();
+      if (steering.stop_requested()) {
+        if (steering.saves()) control.save_checkpoint(record_checkpoint(settled));
+        steering.interrupt(sim.step_count(), Phase::record, steering.saves());
+      }
+    }
     sample();
     if (snapshot && (k + 1) % snapshot_every == 0) snapshot(rec.time_s.back(), sim.particles());
     if (progress && Clock::now() - last_report > std::chrono::milliseconds(200)) {

@@ -9,13 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "column/cursor.hpp"
 #include "column/scene.hpp"
 #include "dem_core/simulation.hpp"
 
 namespace regoseis::column {
-
-enum class Phase { settle, ramp, decompress, relax, wait, record, done };
-const char* phase_name(Phase p);
 
 /// Progress of a long phase, for a progress line (cli decides how to show it).
 struct Progress {
@@ -46,18 +44,6 @@ struct PackingReport {
   bool steady = false;   // every steady-state criterion held
   bool jammed = false;   // coordination above the scene's minimum
   std::string diagnosis; // in words, when not steady or not jammed
-};
-
-/// Time spent in one phase.
-struct PhaseStats {
-  Phase phase;
-  double simulated_s = 0;
-  std::int64_t steps = 0;
-  double wall_s = 0;
-  // The network at the end of the phase:
-  double kinetic_energy_j = 0;
-  double coordination = 0;
-  double top_pressure_pa = 0, bottom_pressure_pa = 0;
 };
 
 /// The column after settling, relaxing and waiting: what the packing cache
@@ -104,20 +90,31 @@ struct InitialColumn {
 InitialColumn build_initial_column(const ColumnScene& scene);
 
 /// Settles, relaxes and waits (phases settle..wait). Throws SimulationError when
-/// the numerics fail.
-SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& progress = {});
+/// the numerics fail. `control` may stop it (Interrupted, after a checkpoint);
+/// `resume` continues from a checkpoint, bit for bit as the uninterrupted run.
+SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& progress = {},
+                            const RunControl& control = {}, const Checkpoint* resume = nullptr);
 
 /// The same column at another overburden (the sweep's pressure path): from a
 /// settled column, the piston pressure moves to the scene's P quasi-statically,
 /// then relax and wait as in settle_column. Saves the settling under gravity.
-SettledColumn repressurize(const ColumnScene& scene, const SettledColumn& from, const ProgressCallback& progress = {});
+/// A stop request interrupts it without a checkpoint (the sweep keeps the
+/// packings it has reached in its cache and reruns the case).
+SettledColumn repressurize(const ColumnScene& scene, const SettledColumn& from, const ProgressCallback& progress = {},
+                           const RunControl& control = {});
 
 /// Receives the grains at the kick and every snapshot interval after it.
 using SnapshotCallback = std::function<void(double time_after_kick_s, const dem::ParticleStore&)>;
 
-/// Kicks and records (phase record), starting from a settled column.
+/// Kicks and records (phase record), starting from a settled column. A stop
+/// request saves the checkpoint at the kick (record_checkpoint): the record
+/// phase lasts seconds and restarts from the kick on resume.
 WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, const ProgressCallback& progress = {},
-                    const SnapshotCallback& snapshot = {});
+                    const SnapshotCallback& snapshot = {}, const RunControl& control = {});
+
+/// The checkpoint at the start of the record phase: the settled column, from
+/// which settle_column(..., resume) returns at once.
+Checkpoint record_checkpoint(const SettledColumn& settled);
 
 /// A report on the network of a simulation now.
 PackingReport report_packing(const dem::Simulation& sim, const ColumnScene& scene);
