@@ -15,6 +15,7 @@ option(REGOSEIS_NATIVE "Tune for the building machine (-march=native); CI builds
 option(REGOSEIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REGOSEIS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(REGOSEIS_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(REGOSEIS_BUILD_FUZZ "Build the parsers' fuzz driver (tools/fuzz) with the tests" ON)
 option(REGOSEIS_WITH_MPI "Spread calibration sweeps over MPI ranks when OpenMPI is found" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -36,6 +37,9 @@ add_subdirectory(cli)         # the one executable
 if(REGOSEIS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(REGOSEIS_BUILD_FUZZ)
+    add_subdirectory(tools/fuzz)  # the parsers' fuzz driver and its bounded smoke test
+  endif()
 endif()
 if(REGOSEIS_BUILD_BENCH)
   add_subdirectory(bench)

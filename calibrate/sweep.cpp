@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "column/scene_file.hpp"
 #include "common/errors.hpp"
@@ -14,6 +15,25 @@ namespace regoseis::calibrate {
 namespace fs = std::filesystem;
 
 namespace {
+
+constexpr double kMaxCases = 1e5;
+// Pressures a column scene admits (column/scene.cpp): rejected at the sweep's key.
+const io::Bounds kPressures = io::half_open(0, 1e8, "Pa");
+// Scene keys whose values come from the sweep's lists.
+const std::pair<const char*, const char*> kSweptKeys[] = {
+    {"protocol.overburden_pa", "sweep.pressures_pa"},
+    {"protocol.kick_speed_m_s", "sweep.kick_speeds_m_s"},
+    {"contact.tensile_strength_pa", "sweep.tensile_strengths_pa"}};
+
+// A value that occurs more than once, if any (sorted copy: O(n log n) for long lists).
+template <class T>
+std::optional<T> repeated(std::vector<T> v) {
+  std::sort(v.begin(), v.end());
+  const auto it = std::adjacent_find(v.begin(), v.end());
+  if (it == v.end()) return std::nullopt;
+  return *it;
+}
+
 std::string label_of(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.10g", v);
@@ -55,8 +75,10 @@ column::ColumnScene scene_for(const Sweep& s, const Case& c) {
   return scene;
 }
 
-Sweep read_sweep(const std::string& path) {
-  const io::TomlDocument doc = io::TomlDocument::parse_file(path);
+Sweep read_sweep(const std::string& path) { return parse_sweep(io::TomlDocument::parse_file(path)); }
+
+Sweep parse_sweep(const io::TomlDocument& doc) {
+  const std::string& path = doc.path();
   Sweep s;
   s.source_file = path;
   s.source_text = doc.text();
@@ -67,15 +89,23 @@ Sweep read_sweep(const std::string& path) {
     s.name = root.string_or("name", s.name);
     io::TomlTable sw = root.table("sweep");
     s.packings = sw.string_array("packings");
-    for (const auto& p : s.packings)
+    for (std::size_t k = 0; k < s.packings.size(); ++k) {
+      const std::string& p = s.packings[k];
       if (p != "rcp" && p != "hcp") throw sw.error("packings", "\"rcp\" and/or \"hcp\"", "\"" + p + "\"");
+      if (std::find(s.packings.begin(), s.packings.begin() + static_cast<std::ptrdiff_t>(k), p) !=
+          s.packings.begin() + static_cast<std::ptrdiff_t>(k))
+        throw sw.error("packings", "each packing once", "\"" + p + "\" listed twice");
+    }
     io::TomlTable scenes = sw.table("scenes");
     for (const auto& p : s.packings) {
       const std::string rel = scenes.string(p);
       const fs::path scene_path = fs::path(rel).is_absolute() ? fs::path(rel) : folder / rel;
       std::error_code ec;
-      if (!fs::exists(scene_path, ec))
-        throw scenes.error(p, "a scene file that exists (relative to the sweep's folder)", "\"" + rel + "\"");
+      // A regular file only: a folder or a device (/dev/stdin, /dev/zero) would
+      // fail later without a key, or block the read for ever.
+      if (!fs::is_regular_file(scene_path, ec))
+        throw scenes.error(p, "a scene file that exists (relative to the sweep's folder)", "\"" + rel + "\"" +
+                           (fs::exists(scene_path, ec) ? ", which is not a regular file" : ""));
       column::ColumnScene scene = column::read_scene(scene_path.string());
       if ((scene.packing.kind == column::PackingKind::rcp) != (p == "rcp"))
         throw scenes.error(p, "a scene of kind " + p, "a scene of the other kind");
@@ -83,24 +113,52 @@ Sweep read_sweep(const std::string& path) {
     }
     scenes.finish();
     if (sw.has("pressures_pa")) {
-      s.pressures_pa = sw.number_array("pressures_pa", io::positive("Pa"));
+      s.pressures_pa = sw.number_array("pressures_pa", kPressures);
       sw.allow({"pressure_range_pa"});
     } else {
       io::TomlTable range = sw.table("pressure_range_pa");
-      const double lo = range.number("min", io::positive("Pa")), hi = range.number("max", io::positive("Pa"));
+      const double lo = range.number("min", kPressures), hi = range.number("max", kPressures);
       const auto n = range.integer("count", 2, 1000);
       if (!(hi > lo)) throw range.error("max", "a maximum above the minimum " + format_value(lo) + " Pa", format_value(hi));
       range.finish();
-      for (std::int64_t k = 0; k < n; ++k)  // log-spaced
-        s.pressures_pa.push_back(lo * std::pow(hi / lo, static_cast<double>(k) / static_cast<double>(n - 1)));
+      // Log-spaced; in logarithms when hi / lo overflows (1e8 / 1e-301), so that
+      // no pressure is inf. (The usual formula is kept otherwise: cached cases
+      // are keyed by their pressures' bits.)
+      const double ratio = hi / lo, l0 = std::log(lo), l1 = std::log(hi);
+      for (std::int64_t k = 0; k < n; ++k) {
+        const double t = static_cast<double>(k) / static_cast<double>(n - 1);
+        double p = lo * std::pow(ratio, t);
+        if (!std::isfinite(ratio)) p = k == 0 ? lo : k == n - 1 ? hi : std::exp(l0 + (l1 - l0) * t);
+        s.pressures_pa.push_back(p);
+      }
       sw.allow({"pressures_pa"});
     }
     std::sort(s.pressures_pa.begin(), s.pressures_pa.end());
     if (std::adjacent_find(s.pressures_pa.begin(), s.pressures_pa.end()) != s.pressures_pa.end())
       throw sw.error("pressures_pa", "distinct pressures", "a pressure listed twice");
-    for (double v : sw.number_array("kick_speeds_m_s", io::positive("m/s"))) s.kicks.push_back(Kick{v, label_of(v)});
+    // Each list names distinct values: a kick's label is the report's key, and
+    // a repeated seed or strength would run the same cases twice.
+    std::vector<std::string> labels;
+    for (double v : sw.number_array("kick_speeds_m_s", io::positive("m/s"))) {
+      s.kicks.push_back(Kick{v, label_of(v)});
+      labels.push_back(s.kicks.back().label);
+    }
+    if (auto twice = repeated(labels)) throw sw.error("kick_speeds_m_s", "distinct kick speeds", *twice + " twice");
     s.tensile_strengths_pa = sw.number_array("tensile_strengths_pa", io::closed(0, 1000, "Pa"));
+    if (auto twice = repeated(s.tensile_strengths_pa))
+      throw sw.error("tensile_strengths_pa", "distinct tensile strengths", format_value(*twice) + " twice");
     for (std::int64_t seed : sw.integer_array("seeds", 0, INT64_MAX)) s.seeds.push_back(static_cast<std::uint64_t>(seed));
+    if (auto twice = repeated(s.seeds)) throw sw.error("seeds", "distinct seeds", std::to_string(*twice) + " twice");
+    // Every case is validated below and planned in memory: bound their number
+    // before that (a hostile file of a few lines could ask for 1e12).
+    double cases = 0;
+    for (const auto& scene : s.scenes)
+      cases += static_cast<double>(scene.packing.kind == column::PackingKind::rcp ? s.seeds.size() : 1) *
+               static_cast<double>(s.tensile_strengths_pa.size()) * static_cast<double>(s.pressures_pa.size()) *
+               static_cast<double>(s.kicks.size());
+    if (cases > kMaxCases)
+      throw sw.error("kick_speeds_m_s", "at most 100000 cases (packings x seeds x strengths x pressures x kicks)",
+                     format_value(cases) + " cases");
     s.settle = sw.choice_or("settle", "pressure_path", {"pressure_path", "fresh"}) == "fresh" ? SettleMode::fresh
                                                                                               : SettleMode::pressure_path;
     // Overrides applied to every scene of the sweep.
@@ -116,12 +174,21 @@ Sweep read_sweep(const std::string& path) {
     }
     sw.finish();
     root.finish();
-    for (const Case& c : [&] {
-           std::vector<Case> all;
-           for (const auto& g : plan(s)) all.insert(all.end(), g.cases.begin(), g.cases.end());
-           return all;
-         }())
-      scene_for(s, c).validate();
+    for (const auto& g : plan(s))
+      for (const Case& c : g.cases) {
+        try {
+          scene_for(s, c).validate();
+        } catch (const ConfigError& e) {
+          // A value the sweep set for this case: point at the sweep's key (the
+          // overrides in [protocol] have the scene's key and are found as they are).
+          for (auto [scene_key, sweep_key] : kSweptKeys)
+            if (e.key() == scene_key) {
+              if (e.key() == "protocol.overburden_pa" && !sw.has("pressures_pa")) sweep_key = "sweep.pressure_range_pa";
+              throw ConfigError(sweep_key, e.expected(), e.found() + " (case " + c.id + ")");
+            }
+          throw;
+        }
+      }
   } catch (const ConfigError& e) {
     throw doc.locate(e);
   }

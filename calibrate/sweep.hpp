@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "column/scene.hpp"
+#include "io/toml_reader.hpp"
 
 namespace regoseis::calibrate {
 
@@ -59,5 +60,8 @@ column::ColumnScene scene_for(const Sweep& s, const Case& c);
 /// Parses and validates a sweep file; scene paths are relative to the sweep's
 /// folder. ConfigError with file:line:column.
 Sweep read_sweep(const std::string& path);
+/// The same from a parsed document; scene paths are relative to the folder of
+/// doc.path() (which need not exist as a file, e.g. for text from a fuzzer).
+Sweep parse_sweep(const io::TomlDocument& doc);
 
 }  // namespace regoseis::calibrate

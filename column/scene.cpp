@@ -1,9 +1,11 @@
 #include "column/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "common/errors.hpp"
+#include "dem_core/timestep.hpp"
 
 namespace regoseis::column {
 
@@ -15,16 +17,38 @@ void require(bool ok, const char* key, const std::string& expected, double found
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0; }
 
+// Magnitudes a grain can have. Values such as 1e308 or 1e-300 are numbers to
+// the parser, but the run derives t_c^5 ~ m*^2 / (R* E*^2 v) and masses ~ rho d^3
+// from them, which overflow or underflow to 0 (a time step of zero, an empty
+// cell); within these ranges (microns to metres, aerogel to beyond tungsten,
+// gels to diamond) every derived quantity stays a normal finite double.
+constexpr double kMinDiameterM = 1e-6, kMaxDiameterM = 10;
+constexpr double kMinDensityKgM3 = 1, kMaxDensityKgM3 = 1e5;
+constexpr double kMinYoungsPa = 1e3, kMaxYoungsPa = 1e13;
+constexpr double kMaxFriction = 10;
+constexpr double kMaxGrains = 1e7;       // as for random packings (packing.grains)
+constexpr double kMaxRecordSteps = 1e9;  // beyond, a run would not end in weeks
+constexpr double kMaxPistonToColumnMass = 1e3;
+
+bool within(double v, double lo, double hi) { return v >= lo && v <= hi; }  // false for NaN
+
 }  // namespace
 
 void ColumnScene::validate() const {
   material.validate();
+  require(within(material.density_kg_m3, kMinDensityKgM3, kMaxDensityKgM3), "material.density_kg_m3",
+          "a grain density in [1, 1e5] [kg/m^3]", material.density_kg_m3);
+  require(within(material.youngs_modulus_pa, kMinYoungsPa, kMaxYoungsPa), "material.youngs_modulus_pa",
+          "a Young's modulus in [1e3, 1e13] [Pa]", material.youngs_modulus_pa);
+  require(within(material.friction_coefficient, 0, kMaxFriction), "material.friction_coefficient",
+          "a friction coefficient in [0, 10] [-]", material.friction_coefficient);
   const PackingSpec& p = packing;
   if (p.kind == PackingKind::rcp) {
     require(p.grains >= 20 && p.grains <= 10'000'000, "packing.grains", "a grain count in [20, 1e7]", p.grains);
-    require(finite_positive(p.diameter_min_m), "packing.diameter_min_m", "a diameter > 0 [m]", p.diameter_min_m);
-    require(std::isfinite(p.diameter_max_m) && p.diameter_max_m >= p.diameter_min_m, "packing.diameter_max_m",
-            "a diameter >= diameter_min_m [m]", p.diameter_max_m);
+    require(within(p.diameter_min_m, kMinDiameterM, kMaxDiameterM), "packing.diameter_min_m",
+            "a diameter in [1e-6, 10] [m]", p.diameter_min_m);
+    require(within(p.diameter_max_m, p.diameter_min_m, kMaxDiameterM), "packing.diameter_max_m",
+            "a diameter in [diameter_min_m, 10] [m]", p.diameter_max_m);
     require(finite_positive(p.target_height_m) && p.target_height_m > 4 * p.diameter_max_m,
             "packing.target_height_m", "a column height above four diameters [m]", p.target_height_m);
     require(std::isfinite(p.settled_packing_fraction) && p.settled_packing_fraction > 0.3 &&
@@ -35,7 +59,12 @@ void ColumnScene::validate() const {
     require(p.sites_y >= 2 && p.sites_y <= 10000 && p.sites_y % 2 == 0, "packing.sites_y",
             "an even integer in [2, 10000] (rows alternate, so the cell must hold pairs)", p.sites_y);
     require(p.layers >= 2 && p.layers <= 100000, "packing.layers", "an integer in [2, 100000]", p.layers);
-    require(finite_positive(p.diameter_m), "packing.diameter_m", "a diameter > 0 [m]", p.diameter_m);
+    require(within(p.diameter_m, kMinDiameterM, kMaxDiameterM), "packing.diameter_m",
+            "a diameter in [1e-6, 10] [m]", p.diameter_m);
+    // The product overflows int (and memory) long before the factors' limits do.
+    const double sites = static_cast<double>(p.sites_x) * p.sites_y * p.layers;
+    require(sites <= kMaxGrains, "packing.layers",
+            "at most 1e7 grains (sites_x x sites_y x layers)", sites);
   }
 
   const ContactSpec& c = contact;
@@ -59,7 +88,7 @@ void ColumnScene::validate() const {
   // Hertz contacts between elastic spheres mean nothing once the impact is
   // faster than sound in the grain: the material would shatter or melt.
   const double sound = std::sqrt(material.youngs_modulus_pa / material.density_kg_m3);
-  require(pr.kick_speed_m_s < 0.1 * sound, "protocol.kick_speed_m_s",
+  require(std::isfinite(sound) && pr.kick_speed_m_s < 0.1 * sound, "protocol.kick_speed_m_s",
           "a kick speed below a tenth of the grains' sound speed sqrt(E/rho) = " + format_value(sound) +
               " m/s (beyond it elastic Hertz contacts do not apply)",
           pr.kick_speed_m_s);
@@ -97,23 +126,83 @@ void ColumnScene::validate() const {
 
   require(finite_positive(probes.slice_thickness_m), "probes.slice_thickness_m", "a thickness > 0 [m]",
           probes.slice_thickness_m);
-  require(finite_positive(probes.snapshot_interval_s), "probes.snapshot_interval_s", "an interval > 0 [s]",
-          probes.snapshot_interval_s);
+  // Frames are taken every round(snapshot / sample interval) samples: the ratio must fit a long.
+  require(finite_positive(probes.snapshot_interval_s) && probes.snapshot_interval_s <= 1000,
+          "probes.snapshot_interval_s", "an interval in (0, 1000] [s]", probes.snapshot_interval_s);
 
   const NumericsSpec& n = numerics;
-  require(std::isfinite(n.time_step_fraction) && n.time_step_fraction > 0 && n.time_step_fraction <= 0.1,
-          "numerics.time_step_fraction", "a fraction of the collision time in (0, 0.1] [-]", n.time_step_fraction);
-  require(std::isfinite(n.quiet_time_step_fraction) && n.quiet_time_step_fraction > 0 &&
-              n.quiet_time_step_fraction <= 0.1,
-          "numerics.quiet_time_step_fraction", "a fraction of the collision time in (0, 0.1] [-]",
-          n.quiet_time_step_fraction);
+  // Below 1e-6 a collision takes a million steps: a step of zero in effect.
+  require(within(n.time_step_fraction, 1e-6, 0.1), "numerics.time_step_fraction",
+          "a fraction of the collision time in [1e-6, 0.1] [-]", n.time_step_fraction);
+  require(within(n.quiet_time_step_fraction, 1e-6, 0.1), "numerics.quiet_time_step_fraction",
+          "a fraction of the collision time in [1e-6, 0.1] [-]", n.quiet_time_step_fraction);
   if (n.time_step_s)
     require(finite_positive(*n.time_step_s), "numerics.time_step_s", "a time step > 0 [s]", *n.time_step_s);
   const double d_min = p.kind == PackingKind::rcp ? p.diameter_min_m : p.diameter_m;
+  const double d_max = p.kind == PackingKind::rcp ? p.diameter_max_m : p.diameter_m;
   require(finite_positive(n.skin_m) && n.skin_m <= d_min, "numerics.skin_m",
           "a Verlet skin in (0, smallest diameter] [m]", n.skin_m);
   require(probes.slice_thickness_m >= d_min, "probes.slice_thickness_m",
           "slices at least one grain diameter thick [m]", probes.slice_thickness_m);
+
+  // The periodic cell, as the packing will build it, must be at least three
+  // neighbour cells (largest diameter + skin) wide: the neighbour list needs it
+  // so that a pair touches through one periodic image only. Checked here so that
+  // a zero-width or too narrow cell fails at its key, before anything is built.
+  const double reach = 3 * (d_max + n.skin_m);
+  double column_mass_kg = 0;
+  if (p.kind == PackingKind::hcp) {
+    const double lx = p.sites_x * p.diameter_m, ly = p.sites_y * p.diameter_m * std::sqrt(3.0) / 2.0;
+    require(lx >= reach, "packing.sites_x",
+            "enough sites for a periodic cell at least 3 x (diameter + skin) = " + format_value(reach) +
+                " m wide (sites_x x diameter_m)",
+            p.sites_x);
+    require(ly >= reach, "packing.sites_y",
+            "enough rows for a periodic cell at least 3 x (diameter + skin) = " + format_value(reach) +
+                " m deep (sites_y x diameter_m x sqrt(3)/2)",
+            p.sites_y);
+    column_mass_kg = static_cast<double>(p.sites_x) * p.sites_y * p.layers *
+                     dem::sphere_mass(0.5 * p.diameter_m, material.density_kg_m3);
+  } else {
+    // The random packing's square cell holds the grains' volume at the settled
+    // packing fraction over the target height (column/protocol.cpp).
+    const double a = p.diameter_min_m, b = p.diameter_max_m;
+    const double mean_cube = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
+    const double volume = p.grains * std::numbers::pi / 6 * mean_cube;
+    const double side = std::sqrt(volume / (p.settled_packing_fraction * p.target_height_m));
+    if (!(side >= reach))
+      throw ConfigError("packing.grains",
+                        "enough grains for a periodic cell at least 3 x (largest diameter + skin) = " +
+                            format_value(reach) + " m wide at the target height",
+                        std::to_string(p.grains) + " grains give a cell of " + format_value(side) + " m");
+    column_mass_kg = volume * material.density_kg_m3;
+  }
+  require(pr.piston_mass_kg <= kMaxPistonToColumnMass * column_mass_kg, "protocol.piston_mass_kg",
+          "a piston mass in [0, 1000 x the column's mass " + format_value(column_mass_kg) + " kg] [kg]",
+          pr.piston_mass_kg);
+
+  // The wave phase's step, from the two smallest grains colliding at the kick
+  // speed (the protocol adds the static overlap's speed, which only shortens
+  // it): it must be positive and leave a record of a bounded number of steps.
+  const double r_min = 0.5 * d_min, m_min = dem::sphere_mass(r_min, material.density_kg_m3);
+  const double t_c = dem::hertz_collision_time(0.5 * m_min, 0.5 * r_min, material.effective_modulus_pa(),
+                                               pr.kick_speed_m_s);
+  const double t_r = dem::rayleigh_time(r_min, material);
+  const double max_stable = std::min(t_c / 10, t_r);
+  if (n.time_step_s) {
+    require(*n.time_step_s <= max_stable, "numerics.time_step_s",
+            "a time step <= " + format_value(max_stable) + " s (a tenth of the collision time " + format_value(t_c) +
+                " s at the kick speed, at most the Rayleigh time " + format_value(t_r) + " s)",
+            *n.time_step_s);
+    require(pr.record_s / *n.time_step_s <= kMaxRecordSteps, "numerics.time_step_s",
+            "a time step >= protocol.record_s / 1e9 = " + format_value(pr.record_s / kMaxRecordSteps) +
+                " s (at most 1e9 steps in the record)",
+            *n.time_step_s);
+  }
+  const double dt = n.time_step_s ? *n.time_step_s : std::min(n.time_step_fraction * t_c, t_r);
+  require(finite_positive(dt) && pr.record_s / dt <= kMaxRecordSteps, "protocol.record_s",
+          "a record of at most 1e9 time steps of " + format_value(dt) + " s (the step at the kick speed)",
+          pr.record_s);
 }
 
 dem::ContactModel ColumnScene::contact_model(double restitution, bool ledger) const {

@@ -24,8 +24,8 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     p.kind = pk.choice("kind", {"rcp", "hcp"}) == "rcp" ? PackingKind::rcp : PackingKind::hcp;
     if (p.kind == PackingKind::rcp) {
       p.grains = static_cast<int>(pk.integer("grains", 20, 10'000'000));
-      p.diameter_min_m = pk.number("diameter_min_m", io::positive("m"));
-      p.diameter_max_m = pk.number("diameter_max_m", io::positive("m"));
+      p.diameter_min_m = pk.number("diameter_min_m", io::closed(1e-6, 10, "m"));
+      p.diameter_max_m = pk.number("diameter_max_m", io::closed(1e-6, 10, "m"));
       p.target_height_m = pk.number_or("target_height_m", p.target_height_m, io::positive("m"));
       p.settled_packing_fraction =
           pk.number_or("settled_packing_fraction", p.settled_packing_fraction, io::open(0.3, 0.75, "-"));
@@ -37,7 +37,7 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
       p.sites_x = static_cast<int>(pk.integer("sites_x", 1, 10000));
       p.sites_y = static_cast<int>(pk.integer("sites_y", 2, 10000));
       p.layers = static_cast<int>(pk.integer("layers", 2, 100000));
-      p.diameter_m = pk.number("diameter_m", io::positive("m"));
+      p.diameter_m = pk.number("diameter_m", io::closed(1e-6, 10, "m"));
       pk.allow({"grains", "diameter_min_m", "diameter_max_m", "target_height_m", "settled_packing_fraction", "seed"});
       for (const char* k : {"grains", "diameter_min_m", "diameter_max_m", "target_height_m", "seed"})
         if (pk.has(k)) throw pk.error(k, "no random-packing keys in an hcp packing", "a random-packing key");
@@ -45,10 +45,10 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     pk.finish();
 
     io::TomlTable mt = root.table("material");
-    s.material.density_kg_m3 = mt.number("density_kg_m3", io::positive("kg/m^3"));
-    s.material.youngs_modulus_pa = mt.number("youngs_modulus_pa", io::positive("Pa"));
+    s.material.density_kg_m3 = mt.number("density_kg_m3", io::closed(1, 1e5, "kg/m^3"));
+    s.material.youngs_modulus_pa = mt.number("youngs_modulus_pa", io::closed(1e3, 1e13, "Pa"));
     s.material.poisson_ratio = mt.number("poisson_ratio", io::open(-1.0, 0.5, "-"));
-    s.material.friction_coefficient = mt.number("friction_coefficient", io::non_negative("-"));
+    s.material.friction_coefficient = mt.number("friction_coefficient", io::closed(0, 10, "-"));
     mt.finish();
 
     io::TomlTable ef = root.table("effects");
@@ -109,14 +109,14 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     if (auto pb = root.optional_table("probes")) {
       s.probes.slice_thickness_m = pb->number_or("slice_thickness_m", s.probes.slice_thickness_m, io::positive("m"));
       s.probes.snapshot_interval_s =
-          pb->number_or("snapshot_interval_s", s.probes.snapshot_interval_s, io::positive("s"));
+          pb->number_or("snapshot_interval_s", s.probes.snapshot_interval_s, io::half_open(0, 1000, "s"));
       pb->finish();
     }
     if (auto nm = root.optional_table("numerics")) {
       NumericsSpec& n = s.numerics;
-      n.time_step_fraction = nm->number_or("time_step_fraction", n.time_step_fraction, io::half_open(0, 0.1, "-"));
+      n.time_step_fraction = nm->number_or("time_step_fraction", n.time_step_fraction, io::closed(1e-6, 0.1, "-"));
       n.quiet_time_step_fraction =
-          nm->number_or("quiet_time_step_fraction", n.quiet_time_step_fraction, io::half_open(0, 0.1, "-"));
+          nm->number_or("quiet_time_step_fraction", n.quiet_time_step_fraction, io::closed(1e-6, 0.1, "-"));
       n.adaptive_quiet_steps = nm->boolean_or("adaptive_quiet_steps", n.adaptive_quiet_steps);
       n.skin_m = nm->number_or("skin_m", n.skin_m, io::positive("m"));
       n.time_step_s = nm->optional_number("time_step_s", io::positive("s"));

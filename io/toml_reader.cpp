@@ -217,10 +217,15 @@ double TomlTable::to_number(const std::string& key, const toml::node& n, const B
   } else {
     throw error(key, b.describe(), type_name(n));
   }
+  // A subnormal (|v| < 2.2e-308, e.g. 1e-320) has lost its precision: no input
+  // means it, and products of it underflow to 0 (a zero step, a zero-width cell).
+  if (std::fpclassify(v) == FP_SUBNORMAL)
+    throw ConfigError(dotted(key), b.describe() + ", not subnormal (|value| >= 2.2e-308 or 0)",
+                      "the subnormal number " + format_value(v), at(file_, n.source()));
   if (!b.admits(v)) {
     throw ConfigError(dotted(key), b.describe(), format_value(v), at(file_, n.source()));
   }
-  return v;
+  return v + 0.0;  // -0 becomes +0, so that messages and outputs never show "-0"
 }
 
 double TomlTable::number(const std::string& key, const Bounds& b) {

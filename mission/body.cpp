@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "common/errors.hpp"
 
@@ -94,6 +95,21 @@ Body derive_body(const BodyInput& in) {
     b.gravity_m_s2 = *in.gravity_m_s2;
     b.escape_speed_m_s = *in.escape_speed_m_s;
   }
+
+  // Each input is finite, but their products need not be: a radius of 1e308
+  // cubes to inf (a density of 0, no pressure), a mass of 1e-300 gives a
+  // subnormal gravity. Nothing downstream can use such a body.
+  const std::pair<double, const char*> derived[] = {{b.radius_m, "radius [m]"},
+                                                    {b.mass_kg, "mass [kg]"},
+                                                    {b.bulk_density_kg_m3, "bulk density [kg/m^3]"},
+                                                    {b.gravity_m_s2, "surface gravity [m/s^2]"},
+                                                    {b.escape_speed_m_s, "escape speed [m/s]"}};
+  for (const auto& [v, what] : derived)
+    if (!(std::isnormal(v) && v > 0))
+      throw ConfigError(in.radius_m ? "body.radius_m" : "body.gravity_m_s2",
+                        std::string("a body whose ") + what + " (from " + mass_keys +
+                            ") is a finite, normal number > 0",
+                        format_value(v));
 
   if (in.bulk_density_kg_m3) {
     const double off = std::abs(b.bulk_density_kg_m3 / *in.bulk_density_kg_m3 - 1.0);

@@ -47,8 +47,17 @@ std::vector<double> parse_distances(io::TomlTable& t) {
   if (t.has("step_m")) return linear_range(start, stop, t.number("step_m", io::positive("m")), t.dotted("step_m"));
   const auto per_decade = t.integer("per_decade", 1, 1000);
   std::vector<double> r;
-  const double decades = std::log10(stop / start);
-  const auto n = static_cast<std::size_t>(std::floor(decades * static_cast<double>(per_decade) + 1e-9));
+  // In logarithms where stop / start overflows (start 1e-300, stop 1e300); the
+  // row count is bounded before it is converted (a cast of inf is undefined).
+  const double ratio = stop / start;
+  const double decades = std::isfinite(ratio) ? std::log10(ratio) : std::log10(stop) - std::log10(start);
+  const double n_steps = std::floor(decades * static_cast<double>(per_decade) + 1e-9);
+  if (!(n_steps + 2 <= static_cast<double>(kMaxRows)))
+    throw ConfigError(t.dotted("per_decade"), "at most " + std::to_string(kMaxRows) + " distances",
+                      format_value(n_steps + 1) + " (" + format_value(decades) + " decades from start_m " +
+                          format_value(start) + " to stop_m " + format_value(stop) + ")",
+                      t.location("per_decade"));
+  const auto n = static_cast<std::size_t>(n_steps);
   for (std::size_t k = 0; k <= n; ++k)
     r.push_back(start * std::pow(10.0, static_cast<double>(k) / static_cast<double>(per_decade)));
   if (r.back() < stop * (1 - 1e-9)) r.push_back(stop);

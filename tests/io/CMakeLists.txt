@@ -1,3 +1,6 @@
 # io/ and common/ behaviour the input and output paths rely on.
 regoseis_test(io_toml_reader_test SOURCES toml_reader_test.cpp LIBS regoseis_io)
 regoseis_test(io_atomic_file_test SOURCES atomic_file_test.cpp LIBS regoseis_io)
+# Hostile values through the scene, sweep and scenario parsers (quick, parser-only).
+regoseis_test(io_adversarial_values_test SOURCES adversarial_values_test.cpp
+  LIBS regoseis_column regoseis_calibrate regoseis_mission)

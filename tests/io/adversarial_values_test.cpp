@@ -1,0 +1,336 @@
+// Hostile values that are valid TOML (NaN, infinity, 1e308, subnormals, huge
+// integers, a zero-width cell, a kick faster than sound, a zero time step) are
+// rejected by the scene, sweep and scenario parsers before anything runs, with
+// file:line:column, the key, what was expected and what was found. Parser-only
+// and quick: not labelled long, so the sanitizer build runs them too.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "calibrate/sweep.hpp"
+#include "column/scene_file.hpp"
+#include "common/errors.hpp"
+#include "io/toml_reader.hpp"
+#include "mission/scenario.hpp"
+
+namespace regoseis {
+namespace {
+
+const std::string kSource = REGOSEIS_SOURCE_DIR;
+
+std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// `text` with `from` replaced by `to` (which must occur).
+std::string edit(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at == std::string::npos) return text;
+  return text.replace(at, from.size(), to);
+}
+
+/// The 1-based line on which `needle` first occurs in `text`.
+int line_of(const std::string& text, const std::string& needle) {
+  const auto at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << needle;
+  int line = 1;
+  for (std::size_t i = 0; i < at && i < text.size(); ++i) line += text[i] == '\n';
+  return line;
+}
+
+template <class Parse>
+ConfigError error_from(Parse&& parse) {
+  try {
+    parse();
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "accepted";
+  return ConfigError("", "", "");
+}
+
+// Documents are named as if they lay beside the shipped files, so that a sweep
+// finds its scenes by their relative paths.
+const std::string kScenePath = kSource + "/scenarios/column/adversarial.toml";
+const std::string kSweepPath = kSource + "/scenarios/calibration/adversarial.toml";
+const std::string kScenarioPath = kSource + "/scenarios/mission/adversarial.toml";
+
+ConfigError scene_error(const std::string& text) {
+  return error_from([&] { column::parse_scene(io::TomlDocument::parse_string(text, kScenePath)); });
+}
+ConfigError sweep_error(const std::string& text) {
+  return error_from([&] { calibrate::parse_sweep(io::TomlDocument::parse_string(text, kSweepPath)); });
+}
+ConfigError scenario_error(const std::string& text) {
+  return error_from([&] { mission::parse_scenario(io::TomlDocument::parse_string(text, kScenarioPath)); });
+}
+
+std::string hcp() { return text_of(kSource + "/scenarios/column/hcp.toml"); }
+std::string rcp() { return text_of(kSource + "/scenarios/column/rcp.toml"); }
+std::string quick_sweep() { return text_of(kSource + "/scenarios/calibration/quick.toml"); }
+std::string ryugu() { return text_of(kSource + "/scenarios/mission/ryugu_sci.toml"); }
+
+/// The error names `key`, points at `line` of `path` (a column > 0), and its
+/// message holds the expected and found parts given.
+void expect_located(const ConfigError& e, const std::string& key, const std::string& path, int line,
+                    const std::string& expected_part, const std::string& found_part) {
+  EXPECT_EQ(e.key(), key) << e.what();
+  ASSERT_TRUE(e.where().has_value()) << e.what();
+  EXPECT_EQ(e.where()->file, path);
+  EXPECT_EQ(e.where()->line, line) << e.what();
+  EXPECT_GT(e.where()->column, 0);
+  EXPECT_NE(e.expected().find(expected_part), std::string::npos) << e.what();
+  EXPECT_NE(e.found().find(found_part), std::string::npos) << e.what();
+  const std::string what = e.what();
+  EXPECT_NE(what.find(path + ":" + std::to_string(line) + ":"), std::string::npos) << what;
+  EXPECT_NE(what.find(key), std::string::npos) << what;
+}
+
+// ---------------------------------------------------------------- the reader
+
+TEST(TomlReader, SubnormalNumbersAreRejectedAtTheValue) {
+  for (const char* v : {"4.9e-324", "1e-320", "-1e-310"}) {
+    auto doc = io::TomlDocument::parse_string(std::string("[t]\nx = ") + v + "\n", "s.toml");
+    io::TomlTable t = doc.root().table("t");
+    const ConfigError e = error_from([&] { t.number("x", io::any_number("m")); });
+    EXPECT_EQ(e.key(), "t.x");
+    EXPECT_NE(e.found().find("subnormal"), std::string::npos) << e.what();
+    ASSERT_TRUE(e.where().has_value());
+    EXPECT_EQ(e.where()->line, 2);
+    EXPECT_EQ(e.where()->column, 5);
+  }
+}
+
+TEST(TomlReader, NegativeZeroIsReadAsPlusZero) {
+  auto doc = io::TomlDocument::parse_string("x = -0.0\ny = -0\n", "s.toml");
+  io::TomlTable t = doc.root();
+  const double x = t.number("x", io::non_negative("-")), y = t.number("y", io::non_negative("-"));
+  EXPECT_EQ(x, 0.0);
+  EXPECT_FALSE(std::signbit(x));
+  EXPECT_FALSE(std::signbit(y));
+}
+
+TEST(TomlReader, IntegersBeyondSixtyFourBitsAreASyntaxErrorWithAPosition) {
+  const ConfigError e = error_from([] { io::TomlDocument::parse_string("a = 1\nn = 99999999999999999999\n", "s.toml"); });
+  ASSERT_TRUE(e.where().has_value());
+  EXPECT_EQ(e.where()->line, 2);
+  EXPECT_EQ(e.expected(), "valid TOML");
+}
+
+// ---------------------------------------------------------------- scene files
+
+TEST(SceneFile, ShippedScenesPassTheAdversarialChecks) {
+  for (const char* f : {"hcp", "hcp_small", "rcp", "rcp_small"})
+    EXPECT_NO_THROW(column::read_scene(kSource + "/scenarios/column/" + f + ".toml")) << f;
+}
+
+TEST(SceneFile, NanIsRejectedAtItsValue) {
+  const std::string t = edit(hcp(), "overburden_pa = 100.0", "overburden_pa = nan");
+  expect_located(scene_error(t), "protocol.overburden_pa", kScenePath, line_of(t, "overburden_pa = nan"),
+                 "a number > 0 [Pa]", "NaN");
+}
+
+TEST(SceneFile, InfinityIsRejectedAtItsValue) {
+  const std::string t = edit(hcp(), "youngs_modulus_pa = 7.8e10", "youngs_modulus_pa = inf");
+  expect_located(scene_error(t), "material.youngs_modulus_pa", kScenePath, line_of(t, "youngs_modulus_pa = inf"),
+                 "[Pa]", "inf");
+}
+
+TEST(SceneFile, ModulusOf1e308WhichWouldMakeTheTimeStepZeroIsRejected) {
+  // t_c ~ (m*^2 / (R* E*^2 v))^(1/5): E*^2 overflows, t_c and the step become 0.
+  const std::string t = edit(hcp(), "youngs_modulus_pa = 7.8e10", "youngs_modulus_pa = 1e308");
+  expect_located(scene_error(t), "material.youngs_modulus_pa", kScenePath, line_of(t, "youngs_modulus_pa = 1e308"),
+                 "[1000, 1e+13]", "1e+308");
+}
+
+TEST(SceneFile, DensityOf1e308IsRejected) {
+  const std::string t = edit(rcp(), "density_kg_m3 = 3200.0", "density_kg_m3 = 1e308");
+  expect_located(scene_error(t), "material.density_kg_m3", kScenePath, line_of(t, "density_kg_m3 = 1e308"),
+                 "[1, 100000]", "1e+308");
+}
+
+TEST(SceneFile, SubnormalDiameterIsRejected) {
+  const std::string t = edit(hcp(), "diameter_m = 0.025", "diameter_m = 4.9e-324");
+  expect_located(scene_error(t), "packing.diameter_m", kScenePath, line_of(t, "diameter_m = 4.9e-324"),
+                 "not subnormal", "subnormal");
+}
+
+TEST(SceneFile, SubnormalWhereZeroIsAllowedIsRejectedToo) {
+  const std::string t = edit(hcp(), "tangential_damping_ratio = 0.0", "tangential_damping_ratio = 1e-320");
+  expect_located(scene_error(t), "contact.tangential_damping_ratio", kScenePath,
+                 line_of(t, "tangential_damping_ratio = 1e-320"), "not subnormal", "subnormal");
+}
+
+TEST(SceneFile, HugeIntegerIsRejectedAtItsValue) {
+  const std::string t = edit(hcp(), "sites_x = 9", "sites_x = 9223372036854775807");
+  expect_located(scene_error(t), "packing.sites_x", kScenePath, line_of(t, "sites_x = 9223372036854775807"),
+                 "an integer in [1, 10000]", "9223372036854775807");
+}
+
+TEST(SceneFile, ZeroWidthPeriodicCellIsRejected) {
+  // A random packing's square cell holds the grains' volume over the target
+  // height: 3120 grains spread over 1e300 m leave a cell of ~1e-151 m.
+  const std::string t = edit(rcp(), "target_height_m = 0.82", "target_height_m = 1e300");
+  expect_located(scene_error(t), "packing.grains", kScenePath, line_of(t, "grains = 3120"), "periodic cell",
+                 "grains give a cell of");
+}
+
+TEST(SceneFile, CrystalCellNarrowerThanThreeNeighbourCellsIsRejected) {
+  // Two sites of 2.5 cm make a 5 cm cell; the neighbour list needs 3 x (d + skin) = 8.25 cm.
+  const std::string t = edit(hcp(), "sites_x = 9", "sites_x = 2");
+  expect_located(scene_error(t), "packing.sites_x", kScenePath, line_of(t, "sites_x = 2"),
+                 "periodic cell at least 3 x (diameter + skin) = 0.0825 m wide", "2");
+}
+
+TEST(SceneFile, MoreGrainsThanAColumnHoldsIsRejected) {
+  // 10000 x 10000 x 100000 sites are each within range, and 1e13 grains together:
+  // the product overflows int and memory.
+  std::string t = edit(hcp(), "sites_x = 9", "sites_x = 10000");
+  t = edit(t, "sites_y = 10", "sites_y = 10000");
+  t = edit(t, "layers = 40", "layers = 100000");
+  expect_located(scene_error(t), "packing.layers", kScenePath, line_of(t, "layers = 100000"), "at most 1e7 grains",
+                 "1e+13");
+}
+
+TEST(SceneFile, KickFasterThanTheGrainsSoundSpeedIsRejected) {
+  // Basalt: sqrt(E / rho) = sqrt(7.8e10 / 3200) = 4937 m/s; Hertz contacts hold well below it.
+  const std::string t = edit(hcp(), "kick_speed_m_s = 0.5", "kick_speed_m_s = 5000.0");
+  expect_located(scene_error(t), "protocol.kick_speed_m_s", kScenePath, line_of(t, "kick_speed_m_s = 5000.0"),
+                 "sound speed sqrt(E/rho) = 4937.1", "5000");
+}
+
+TEST(SceneFile, ZeroTimeStepIsRejected) {
+  const std::string t = edit(hcp(), "[numerics]", "[numerics]\ntime_step_s = 0.0");
+  expect_located(scene_error(t), "numerics.time_step_s", kScenePath, line_of(t, "time_step_s = 0.0"),
+                 "a number > 0 [s]", "0");
+}
+
+TEST(SceneFile, TimeStepSoSmallTheRecordNeverEndsIsRejected) {
+  // 1e-300 s is > 0, but the 0.015 s record would take 1.5e298 steps.
+  const std::string t = edit(hcp(), "[numerics]", "[numerics]\ntime_step_s = 1e-300");
+  expect_located(scene_error(t), "numerics.time_step_s", kScenePath, line_of(t, "time_step_s = 1e-300"),
+                 "at most 1e9 steps in the record", "1e-300");
+}
+
+TEST(SceneFile, TimeStepAboveTheStableLimitIsRejected) {
+  const std::string t = edit(hcp(), "[numerics]", "[numerics]\ntime_step_s = 1e-3");
+  expect_located(scene_error(t), "numerics.time_step_s", kScenePath, line_of(t, "time_step_s = 1e-3"),
+                 "a tenth of the collision time", "0.001");
+}
+
+TEST(SceneFile, TimeStepFractionThatMakesTheStepZeroIsRejected) {
+  const std::string t = edit(hcp(), "time_step_fraction = 0.02", "time_step_fraction = 1e-300");
+  expect_located(scene_error(t), "numerics.time_step_fraction", kScenePath, line_of(t, "time_step_fraction = 1e-300"),
+                 "[1e-06, 0.1]", "1e-300");
+}
+
+TEST(SceneFile, PistonOf1e308KilogramsIsRejected) {
+  const std::string t = edit(hcp(), "[protocol]", "[protocol]\npiston_mass_kg = 1e308");
+  expect_located(scene_error(t), "protocol.piston_mass_kg", kScenePath, line_of(t, "piston_mass_kg = 1e308"),
+                 "1000 x the column's mass", "1e+308");
+}
+
+TEST(SceneFile, SnapshotIntervalOf1e308IsRejected) {
+  const std::string t = edit(hcp(), "[probes]", "[probes]\nsnapshot_interval_s = 1e308");
+  expect_located(scene_error(t), "probes.snapshot_interval_s", kScenePath, line_of(t, "snapshot_interval_s = 1e308"),
+                 "(0, 1000] [s]", "1e+308");
+}
+
+// ---------------------------------------------------------------- sweep files
+
+TEST(SweepFile, ShippedSweepsPassTheAdversarialChecks) {
+  for (const char* f : {"quick", "study"})
+    EXPECT_NO_THROW(calibrate::read_sweep(kSource + "/scenarios/calibration/" + f + ".toml")) << f;
+}
+
+TEST(SweepFile, NanPressureIsRejectedAtItsValue) {
+  const std::string t = edit(quick_sweep(), "pressures_pa = [1.0,", "pressures_pa = [nan,");
+  const ConfigError e = sweep_error(t);
+  expect_located(e, "sweep.pressures_pa", kSweepPath, line_of(t, "pressures_pa = [nan"), "[Pa]", "NaN");
+}
+
+TEST(SweepFile, PressureOf1e308IsRejectedAtTheSweepsKey) {
+  const std::string t = edit(quick_sweep(), "10000.0]", "1e308]");
+  expect_located(sweep_error(t), "sweep.pressures_pa", kSweepPath, line_of(t, "pressures_pa ="), "(0, 1e+08] [Pa]",
+                 "1e+308");
+}
+
+TEST(SweepFile, KickFasterThanTheGrainsSoundSpeedIsRejectedAtTheSweepsKey) {
+  const std::string t = edit(quick_sweep(), "kick_speeds_m_s = [0.1, 0.5, 5.0]", "kick_speeds_m_s = [0.1, 5000.0]");
+  expect_located(sweep_error(t), "sweep.kick_speeds_m_s", kSweepPath, line_of(t, "kick_speeds_m_s"), "sound speed",
+                 "5000");
+}
+
+TEST(SweepFile, SceneThatIsADeviceIsRejectedInsteadOfRead) {
+  // /dev/stdin exists: reading it would block for ever.
+  const std::string t = edit(quick_sweep(), "hcp = \"../column/hcp_small.toml\"", "hcp = \"/dev/stdin\"");
+  expect_located(sweep_error(t), "sweep.scenes.hcp", kSweepPath, line_of(t, "scenes ="), "a scene file that exists",
+                 "not a regular file");
+}
+
+TEST(SweepFile, RepeatedKickSpeedIsRejected) {
+  const std::string t = edit(quick_sweep(), "kick_speeds_m_s = [0.1, 0.5, 5.0]", "kick_speeds_m_s = [0.1, 0.5, 0.1]");
+  expect_located(sweep_error(t), "sweep.kick_speeds_m_s", kSweepPath, line_of(t, "kick_speeds_m_s"),
+                 "distinct kick speeds", "0.1");
+}
+
+TEST(SweepFile, MoreCasesThanCanBePlannedAreRejectedBeforePlanning) {
+  // 2 packings x 1000 pressures x 200 kicks: a few lines asking for 400000 runs.
+  std::string kicks = "kick_speeds_m_s = [";
+  for (int k = 1; k <= 200; ++k) kicks += (k > 1 ? ", " : "") + std::to_string(k * 0.001);
+  kicks += "]";
+  std::string t = edit(quick_sweep(), "pressures_pa = [1.0, 10.0, 100.0, 1000.0, 10000.0]",
+                       "pressure_range_pa = { min = 1.0, max = 10000.0, count = 1000 }");
+  t = edit(t, "kick_speeds_m_s = [0.1, 0.5, 5.0]", kicks);
+  expect_located(sweep_error(t), "sweep.kick_speeds_m_s", kSweepPath, line_of(t, "kick_speeds_m_s"),
+                 "at most 100000 cases", "400000");
+}
+
+TEST(SweepFile, PressureRangeWhoseRatioOverflowsGivesFinitePressures) {
+  // 1e8 / 1e-301 overflows; the log-spaced pressures must not be inf.
+  const std::string t = edit(quick_sweep(), "pressures_pa = [1.0, 10.0, 100.0, 1000.0, 10000.0]",
+                             "pressure_range_pa = { min = 1e-301, max = 1e8, count = 5 }");
+  const calibrate::Sweep s = calibrate::parse_sweep(io::TomlDocument::parse_string(t, kSweepPath));
+  ASSERT_EQ(s.pressures_pa.size(), 5u);
+  for (double p : s.pressures_pa) EXPECT_TRUE(std::isfinite(p) && p > 0) << p;
+  EXPECT_DOUBLE_EQ(s.pressures_pa.back(), 1e8);
+}
+
+// ---------------------------------------------------------------- scenario files
+
+TEST(ScenarioFile, NanEventSpeedIsRejectedAtItsValue) {
+  const std::string t = edit(ryugu(), "speed_m_s = 2000.0", "speed_m_s = nan");
+  expect_located(scenario_error(t), "event.speed_m_s", kScenarioPath, line_of(t, "speed_m_s = nan"), "[m/s]", "NaN");
+}
+
+TEST(ScenarioFile, LogRangeOverSixHundredDecadesIsRejectedBeforeItIsBuilt) {
+  // stop / start = 1e600 overflows to inf; its row count was cast from inf
+  // (undefined) and the loop ran until memory gave out.
+  const std::string t = edit(ryugu(), "values_m = [5.0, 7.25, 8.0, 9.0, 10.0, 11.0, 12.0, 15.0, 20.0, 30.0, 50.0, 100.0, 448.0]",
+                             "start_m = 1e-300\nstop_m = 1e300\nper_decade = 1000");
+  expect_located(scenario_error(t), "distances.per_decade", kScenarioPath, line_of(t, "per_decade = 1000"),
+                 "at most 100000 distances", "600 decades");
+}
+
+TEST(ScenarioFile, SubnormalStartOfADistanceRangeIsRejected) {
+  const std::string t = edit(ryugu(), "values_m = [5.0, 7.25, 8.0, 9.0, 10.0, 11.0, 12.0, 15.0, 20.0, 30.0, 50.0, 100.0, 448.0]",
+                             "start_m = 4.9e-324\nstop_m = 100.0\nper_decade = 10");
+  expect_located(scenario_error(t), "distances.start_m", kScenarioPath, line_of(t, "start_m = 4.9e-324"),
+                 "not subnormal", "subnormal");
+}
+
+TEST(ScenarioFile, BodyRadiusOf1e308WhoseVolumeOverflowsIsRejected) {
+  // R^3 = inf: a density and a gravity of 0, so no pressure along the path.
+  std::string t = edit(ryugu(), "radius_m = 448.0", "radius_m = 1e308");
+  t = edit(t, "bulk_density_kg_m3 = 1190.0", "# no density");
+  expect_located(scenario_error(t), "body.radius_m", kScenarioPath, line_of(t, "radius_m = 1e308"),
+                 "a finite, normal number > 0", "0");
+}
+
+}  // namespace
+}  // namespace regoseis
