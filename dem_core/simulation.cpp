@@ -98,8 +98,10 @@ void Simulation::resize_memory() {
   fit(m.prev_ftz, friction && ledger ? np : 0);
 }
 
-void Simulation::rebuild() {
-  check_grains();
+void Simulation::rebuild() { rebuild_at(st_.step); }
+
+void Simulation::rebuild_at(std::int64_t step) {
+  check_grains(step);
   ParticleStore& p = st_.particles;
   const std::vector<std::int64_t> old_ids = p.id;
   const std::vector<std::int32_t> order = sort_by_cell(p, domain_, s_.neighbors);
@@ -205,7 +207,7 @@ void Simulation::step() {
   const bool wall_moved =
       domain_.has_top() && !(std::fabs(top.z - st_.neighbors.ref_top_z) <= 0.5 * s_.neighbors.skin_m);
   if (moved || !have_refs || wall_moved) {
-    rebuild();
+    rebuild_at(st_.step + 1);  // positions of the step being taken: errors name it
     pack_kinematics(p, dt, workspace_);  // the rebuild re-sorted the grains
   }
   // Forces, then the closing half kick of the grains (fused in the force loop).
@@ -272,7 +274,7 @@ void Simulation::check_overlaps(double max_overlap) const {
   throw SimulationError(problem.str(), st_.step, ids, advice.str());
 }
 
-void Simulation::check_grains() const {
+void Simulation::check_grains(std::int64_t step) const {
   const ParticleStore& p = st_.particles;
   std::vector<std::int64_t> nan_ids, below, above;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -287,14 +289,14 @@ void Simulation::check_grains() const {
     if (domain_.has_top() && p.z[i] > st_.top.z + p.radius[i]) above.push_back(p.id[i]);
   }
   if (!nan_ids.empty())
-    throw SimulationError("positions or velocities are NaN or infinite", st_.step, nan_ids,
+    throw SimulationError("positions or velocities are NaN or infinite", step, nan_ids,
                           "Usually the time step is too large for the contact stiffness; reduce it (now " +
                               format_value(s_.time_step_s) + " s)");
   if (!below.empty())
-    throw SimulationError("grains passed through the bottom wall", st_.step, below,
+    throw SimulationError("grains passed through the bottom wall", step, below,
                           "Reduce the time step or the kick speed; a grain must not cross the wall in one step");
   if (!above.empty())
-    throw SimulationError("grains left the column upward past the top wall", st_.step, above,
+    throw SimulationError("grains left the column upward past the top wall", step, above,
                           "The piston moved away faster than the grains followed, or grains were launched: "
                           "check the piston mass and damping, and the kick");
 }

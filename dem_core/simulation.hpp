@@ -98,7 +98,10 @@ class Simulation {
   /// the half kick `kick` with the new forces (dt/2 in a step, else 0).
   double evaluate_forces(double dt, double kick);
   void check_overlaps(double max_overlap) const;
-  void check_grains() const;
+  /// The rebuild, with `step` the step number that errors name: inside step()
+  /// the positions are those of the step being taken (st_.step + 1).
+  void rebuild_at(std::int64_t step);
+  void check_grains(std::int64_t step) const;
 
   SimulationSettings s_;
   SimulationState st_;
