@@ -67,7 +67,8 @@ std::vector<std::string> extrapolation_notes(const laws::Calibration& cal, const
         case Propagation::Crossing::BeyondReach: where = "along the whole path"; break;
       }
       notes.push_back("the " + law + " is extrapolated above its calibrated speeds (" + speed_words(k.min) +
-                      " to " + speed_words(k.max) + "; the event starts at " + speed_words(v0) + ") " + where);
+                      " to " + speed_words(k.max) + "; the event starts at " + speed_words(v0) + ") " + where +
+                      ": it is held there at its value for " + speed_words(k.max));
     }
     if (v_min < k.min) {
       const auto c = p.falls_below(k.min);
@@ -76,7 +77,7 @@ std::vector<std::string> extrapolation_notes(const laws::Calibration& cal, const
                                     speed_words(k.min)
                               : "along the whole path";
       notes.push_back("the " + law + " is extrapolated below its calibrated speeds (down to " +
-                      speed_words(k.min) + ") " + where);
+                      speed_words(k.min) + ") " + where + ": it is held there at its value for " + speed_words(k.min));
     }
   };
   const auto pressure_notes = [&](const std::string& law, const laws::Interval& r) {
@@ -86,7 +87,8 @@ std::vector<std::string> extrapolation_notes(const laws::Calibration& cal, const
     }
     if (p_min < r.min || p_max > r.max)
       notes.push_back("the " + law + " is extrapolated in pressure: the path runs at " + num(p_min) + " to " +
-                      num(p_max) + " Pa, the calibration covers " + num(r.min) + " to " + num(r.max) + " Pa");
+                      num(p_max) + " Pa, the calibration covers " + num(r.min) + " to " + num(r.max) +
+                      " Pa: it is held at its value on the nearer end");
   };
   const bool constant_law = L.attenuation.is_constant();
   if (!(constant_law && !has_range(L.attenuation.kick_speed_m_s) && !has_range(L.attenuation.pressure_pa))) {

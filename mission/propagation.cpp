@@ -36,6 +36,15 @@ void validate_distances(const std::vector<double>& distances_m, const std::strin
     if (!(std::isfinite(r) && r > 0)) throw ConfigError(key, "distances > 0 [m]", format_value(r));
 }
 
+namespace {
+bool bounded(const laws::Interval& i) { return std::isfinite(i.min) && std::isfinite(i.max) && i.min > 0; }
+/// x held inside a calibrated interval (in logarithms), unchanged without one.
+double held_log(double ln_x, const laws::Interval& i) {
+  return bounded(i) ? std::clamp(ln_x, std::log(i.min), std::log(i.max)) : ln_x;
+}
+double held(double x, const laws::Interval& i) { return bounded(i) ? std::clamp(x, i.min, i.max) : x; }
+}  // namespace
+
 Propagation::Propagation(const laws::PackingLaws& laws, const Source& source,
                          const PathPressure& pressure, double reach_m, PropagationOptions options)
     : laws_(laws), source_(source), pressure_(pressure), reach_m_(reach_m), options_(options) {
@@ -47,14 +56,15 @@ Propagation::Propagation(const laws::PackingLaws& laws, const Source& source,
   const double rs = source_.radius_m;
   const double ln_v0 = std::log(source_.speed_m_s);
   const double ln_ps = std::log(pressure_.at(rs));
-  ln_a_source_ = att.ln_a_at_logs(ln_v0, ln_ps);
-  sigma_source_ = att.ln_a_uncertainty_at_logs(ln_v0, ln_ps);
+  const double lv0 = held_log(ln_v0, att.kick_speed_m_s), lps = held_log(ln_ps, att.pressure_pa);
+  ln_a_source_ = std::min(att.ln_a_at_logs(lv0, lps), 0.0);
+  sigma_source_ = att.ln_a_uncertainty_at_logs(lv0, lps);
 
   // Inside the source radius the ground moves at the source speed v0; only the
   // travel time is integrated there (the attenuation law is not applied).
   if (has_wave_speed()) {
     const auto inner_rhs = [this](double r, const std::array<double, 1>&) {
-      return std::array<double, 1>{1.0 / laws_.wave_speed->speed_m_s(pressure_.at(r), source_.speed_m_s)};
+      return std::array<double, 1>{1.0 / wave_speed_m_s(pressure_.at(r), source_.speed_m_s)};
     };
     t_source_ = integrate_piecewise<1>(inner_rhs, 0.0, {0.0}, rs, inner_)[0];
   }
@@ -62,7 +72,7 @@ Propagation::Propagation(const laws::PackingLaws& laws, const Source& source,
   // Starting value: the constant-a law up to the source radius, F(R_s) = a^R_s R_s^-2.
   State y0;
   for (Band b : {Band::Low, Band::Central, Band::High})
-    y0[static_cast<std::size_t>(b)] = rs * (ln_a_source_ + sign_of(b) * sigma_source_) - 2.0 * std::log(rs);
+    y0[static_cast<std::size_t>(b)] = rs * std::min(ln_a_source_ + sign_of(b) * sigma_source_, 0.0) - 2.0 * std::log(rs);
   y0[3] = t_source_;
   const auto f = [this](double r, const State& y) { return rhs(r, y); };
   integrate_piecewise<4>(f, rs, y0, reach_m_, path_);
@@ -88,12 +98,29 @@ std::array<double, N> Propagation::integrate_piecewise(const F& f, double x0, st
   return y;
 }
 
+
 double Propagation::ln_a_band(double ln_v, double p, Band b) const {
+  // A fitted law is applied where it was fitted: beyond the sweep's speeds and
+  // pressures it is held at its value on the range's edge (the report says
+  // where), never extrapolated; a log-linear law carried four decades beyond
+  // its data predicts anything (with c_v < 0 it would amplify slow waves).
+  // a <= 1 always: a medium without a source of energy cannot amplify a wave.
   const auto& att = laws_.attenuation;
-  const double ln_p = std::log(p);
-  double ln_a = att.ln_a_at_logs(ln_v, ln_p);
-  if (b != Band::Central) ln_a += sign_of(b) * att.ln_a_uncertainty_at_logs(ln_v, ln_p);
-  return ln_a;
+  const double lv = held_log(ln_v, att.kick_speed_m_s);
+  const double lp = held_log(std::log(p), att.pressure_pa);
+  double ln_a = att.ln_a_at_logs(lv, lp);
+  if (b != Band::Central) ln_a += sign_of(b) * att.ln_a_uncertainty_at_logs(lv, lp);
+  return std::min(ln_a, 0.0);
+}
+
+double Propagation::wave_speed_m_s(double p, double v) const {
+  const auto& w = *laws_.wave_speed;
+  const double c = w.speed_m_s(held(p, w.pressure_pa), held(v, w.kick_speed_m_s));
+  if (!(c > 0) || !std::isfinite(c))
+    throw SimulationError("the calibration's wave-speed law gives no positive speed at P = " + format_value(p) +
+                              " Pa, shaking speed " + format_value(v) + " m/s (v^2 = A + B (P + dP)^n <= 0)",
+                          0, {}, "Check the law with regoseis calibrate --report, or choose the other packing");
+  return c;
 }
 
 Propagation::State Propagation::rhs(double r, const State& y) const {
@@ -109,7 +136,7 @@ Propagation::State Propagation::rhs(double r, const State& y) const {
   d[3] = 0.0;
   if (has_wave_speed()) {
     const double v = std::exp(ln_v0 + 0.5 * y[1]);
-    d[3] = 1.0 / laws_.wave_speed->speed_m_s(p, v);
+    d[3] = 1.0 / wave_speed_m_s(p, v);
   }
   return d;
 }
@@ -146,7 +173,7 @@ double Propagation::arrival_time_s(double r_m) const {
   if (it == inner_.begin()) return 0.0;
   --it;
   const auto f = [this](double r, const std::array<double, 1>&) {
-    return std::array<double, 1>{1.0 / laws_.wave_speed->speed_m_s(pressure_.at(r), source_.speed_m_s)};
+    return std::array<double, 1>{1.0 / wave_speed_m_s(pressure_.at(r), source_.speed_m_s)};
   };
   return integrate_dopri5<1>(f, it->x, it->y, r_m, options_.tolerance)[0];
 }
@@ -177,7 +204,7 @@ PropagationRow Propagation::row(double r_m) const {
   row.energy_factor_constant_a = std::exp(row.ln_energy_factor_constant_a);
   row.ground_speed_constant_a_m_s = v0 * std::exp(0.5 * row.ln_energy_factor_constant_a);
   if (has_wave_speed()) {
-    row.wave_speed_m_s = laws_.wave_speed->speed_m_s(row.pressure_pa, row.ground_speed_m_s[1]);
+    row.wave_speed_m_s = wave_speed_m_s(row.pressure_pa, row.ground_speed_m_s[1]);
     row.arrival_time_s = arrival_time_s(r);
   } else {
     row.wave_speed_m_s = row.arrival_time_s = kNaN;

@@ -108,6 +108,9 @@ class Propagation {
   State rhs(double r, const State& y) const;
   State state_at(double r) const;
   double ln_a_band(double ln_v, double p, Band b) const;
+  /// The calibrated wave speed at overburden p for shaking speed v, the law held
+  /// at the edge of its calibrated range beyond it.
+  double wave_speed_m_s(double p, double v) const;
   template <std::size_t N, class F>
   std::array<double, N> integrate_piecewise(const F& f, double x0, std::array<double, N> y, double x1,
                                             std::vector<OdePoint<N>>& steps) const;

@@ -9,6 +9,10 @@ cd "$(dirname "$0")/.."
 tools/setup.sh
 
 jobs=$(nproc)
+# ctest runs $jobs tests at once: one OpenMP thread each, and threads that sleep
+# instead of spinning when idle. Two spinning teams per core made the column
+# tests 15 to 20 times slower. (Tests of threading set their own counts.)
+export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
 echo "== tests: release build (set-up and build took ${SECONDS} s)"
 ctest --test-dir build/release --output-on-failure -j"$jobs"
 

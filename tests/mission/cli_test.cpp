@@ -3,6 +3,8 @@
 // library's own table; bad files exit non-zero and write nothing.
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -110,7 +112,9 @@ TEST(MissionCli, EveryFormatNamesItsProvenance) {
       EXPECT_NE(r.out.find("built-in study round law"), std::string::npos) << fmt;
       EXPECT_NE(r.out.find("no shipped calibration yet"), std::string::npos) << fmt;
     }
-    EXPECT_NE(r.out.find("does not reach the far side"), std::string::npos) << fmt;
+    // The verdict is wrapped in the text format: compare with its words joined.
+    EXPECT_NE(std::regex_replace(r.out, std::regex("\\s+"), " ").find("does not reach the far side"), std::string::npos)
+        << fmt;
   }
 }
 
@@ -259,7 +263,8 @@ print('ok')
 TEST(TableCli, CommaListAndFormats) {
   ScratchDir dir;
   for (const char* fmt : {"text", "csv", "markdown"}) {
-    const auto r = run_command(bin() + " table --speed-m-s 2000 --distances-m 1,5,10 --format " + fmt, dir);
+    // A calibration whose attenuation depends on pressure needs --pressure-pa.
+    const auto r = run_command(bin() + " table --speed-m-s 2000 --distances-m 1,5,10 --pressure-pa 1 --format " + fmt, dir);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find(build_info().git_commit), std::string::npos) << fmt;
     if (!shipped_default()) {

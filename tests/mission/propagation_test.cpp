@@ -105,12 +105,38 @@ TEST(IntegratedLaw, ConstantAEqualsTheClosedForm) {
   EXPECT_NEAR(p.row(10.0).ground_speed_m_s[1], 0.002, 1e-10);
 }
 
+TEST(IntegratedLaw, LawIsHeldAtTheEdgesOfItsRangeAndNeverAmplifies) {
+  // The whole path runs below the law's calibrated speeds (10 to 50 m/s) and
+  // above its pressures (0.1 to 1 Pa at 2 Pa): a is held at its value for
+  // 10 m/s and 1 Pa, a constant, so ln F = R ln a_edge - 2 ln R exactly.
+  const double c0 = std::log(0.1), cv = 0.1, cp = 0.05, v0 = 3.0, p = 2.0, r0 = 1.5;
+  laws::PackingLaws held = law_with(c0, cv, cp);
+  held.attenuation.kick_speed_m_s = {10.0, 50.0};
+  held.attenuation.pressure_pa = {0.1, 1.0};
+  const double ln_a_edge = c0 + cv * std::log(10.0) + cp * std::log(1.0);
+  const Propagation prop(held, Source{v0, r0}, constant_pressure(p), 40.0);
+  for (double r : {2.0, 5.0, 12.5, 40.0})
+    EXPECT_NEAR(prop.ln_energy_factor(r), r * ln_a_edge - 2 * std::log(r), 1e-8) << "R = " << r;
+  // A fitted law that would give a > 1 (here ln a = +1) is capped at a = 1:
+  // only the R^-2 spreading remains, never amplification.
+  laws::PackingLaws gain = law_with(1.0, 0.1, 0.0);
+  gain.attenuation.kick_speed_m_s = {};
+  const Propagation flat(gain, Source{v0, r0}, constant_pressure(p), 40.0);
+  for (double r : {2.0, 12.5, 40.0})
+    EXPECT_NEAR(flat.ln_energy_factor(r), -2 * std::log(r), 1e-8) << "R = " << r;
+}
+
 TEST(IntegratedLaw, SpeedAndPressureDependentLawMatchesIndependentQuadrature) {
   // ln a = c0 + c_v ln v + c_p ln P at constant P: with y = ln F and v = v0 e^{y/2},
   // y' = alpha + beta y - 2/R, alpha = c0 + c_v ln v0 + c_p ln P, beta = c_v / 2, so
   // y(R) = e^{beta (R - R0)} y0 + int_R0^R e^{beta (R - s)} (alpha - 2/s) ds.
   const double c0 = std::log(0.1), cv = 0.1, cp = 0.05, v0 = 3.0, p = 2.0, r0 = 1.5;
-  const Propagation prop(law_with(c0, cv, cp), Source{v0, r0}, constant_pressure(p), 40.0);
+  // Without a range of validity, so that the law itself is integrated everywhere
+  // (a law held at its range's edges: LawIsHeldAtTheEdgesOfItsRangeAndNeverAmplifies).
+  laws::PackingLaws unbounded = law_with(c0, cv, cp);
+  unbounded.attenuation.kick_speed_m_s = {};
+  unbounded.attenuation.pressure_pa = {};
+  const Propagation prop(unbounded, Source{v0, r0}, constant_pressure(p), 40.0);
   ASSERT_FALSE(prop.closed_form());
   const long double alpha = c0 + cv * std::log(v0) + cp * std::log(p), beta = cv / 2;
   const long double y0 = r0 * alpha - 2 * std::log(r0);  // F(R_s) = a(v0, P)^R_s R_s^-2
