@@ -1,15 +1,29 @@
 # Tests by module; each executable is registered with ctest per test case.
 include(GoogleTest)
 
-# regoseis_test(<name> SOURCES ... LIBS ...)
+# `quick_tests` builds what the sanitizer run of tools/test.sh executes: every
+# test executable not labelled long, and the regoseis binary the CLI tests call.
+add_custom_target(quick_tests)
+add_dependencies(quick_tests regoseis)
+
+# regoseis_test(<name> SOURCES ... LIBS ... [LABELS ...])
+# (Labels must be given here: gtest_discover_tests finds the tests at build
+# time, after set_tests_properties on a list of them could have run.)
 function(regoseis_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main regoseis_options)
   target_compile_definitions(${name} PRIVATE
     REGOSEIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     REGOSEIS_BINARY="$<TARGET_FILE:regoseis>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(NOT "long" IN_LIST T_LABELS)
+    add_dependencies(quick_tests ${name})
+  endif()
+  if(T_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${T_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 foreach(dir architecture io dem_core column calibrate mission)

@@ -20,9 +20,11 @@ echo "== tests: ASan + UBSan build (${SECONDS} s so far)"
 # -O1 -g1 without NDEBUG: asserts on, line numbers in reports, a quick compile.
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DREGOSEIS_SANITIZE=ON -DREGOSEIS_BUILD_BENCH=OFF
-cmake --build build/asan -j"$jobs"
+# Only what that run executes (target quick_tests): the long tests' executables
+# are not built here, and their placeholders (NAME_NOT_BUILT) are skipped.
+cmake --build build/asan -j"$jobs" --target quick_tests
 # halt_on_error: a sanitizer report fails the test that caused it.
 ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 900 --label-exclude long
+  ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 900 --label-exclude long --exclude-regex '_NOT_BUILT$'
 echo "== all tests passed (${SECONDS} s in all)"

@@ -4,3 +4,5 @@ regoseis_test(io_atomic_file_test SOURCES atomic_file_test.cpp LIBS regoseis_io)
 # Hostile values through the scene, sweep and scenario parsers (quick, parser-only).
 regoseis_test(io_adversarial_values_test SOURCES adversarial_values_test.cpp
   LIBS regoseis_column regoseis_calibrate regoseis_mission)
+# HDF5 files: killed writers, truncated and foreign files, layout versions.
+regoseis_test(io_hdf5_file_test SOURCES hdf5_file_test.cpp LIBS regoseis_io)

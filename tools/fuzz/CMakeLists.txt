@@ -26,6 +26,7 @@ add_test(NAME Fuzz.SmokeRunOfParsersSurvivesMutatedShippedFiles
   COMMAND regoseis_fuzz_parsers --runs 3000 --seed 1 --timeout-s 20
           --findings ${CMAKE_CURRENT_BINARY_DIR}/findings ${REGOSEIS_FUZZ_CORPUS})
 set_tests_properties(Fuzz.SmokeRunOfParsersSurvivesMutatedShippedFiles PROPERTIES TIMEOUT 120 LABELS fuzz)
+add_dependencies(quick_tests regoseis_fuzz_parsers)
 
 # With clang, a coverage-guided libFuzzer binary as well. For guidance inside the
 # parsers, configure the whole build with -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link.
