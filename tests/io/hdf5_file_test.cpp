@@ -64,6 +64,16 @@ TEST(Hdf5File, WriterKilledAtRandomMomentsLeavesTheOldFileOrACompleteNewOne) {
   Scratch s;
   const std::string path = (s.dir / "out.h5").string();
   write_generation(path, 0);
+  // How long one writer takes here, from fork to exit: the kills fall inside it.
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t timed = ::fork();
+  ASSERT_GE(timed, 0);
+  if (timed == 0) {
+    write_generation(path, 0);
+    ::_exit(0);
+  }
+  ::waitpid(timed, nullptr, 0);
+  const auto write_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0);
   std::mt19937 rng(7);
   int newest = 0, killed_mid_write = 0;
   for (int attempt = 1; attempt <= 16; ++attempt) {
@@ -73,7 +83,8 @@ TEST(Hdf5File, WriterKilledAtRandomMomentsLeavesTheOldFileOrACompleteNewOne) {
       write_generation(path, attempt);
       ::_exit(0);
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(std::uniform_int_distribution<int>(0, 60000)(rng)));
+    const int upto = static_cast<int>(0.9 * static_cast<double>(write_us.count()));
+    std::this_thread::sleep_for(std::chrono::microseconds(std::uniform_int_distribution<int>(0, upto)(rng)));
     ::kill(child, SIGKILL);
     int status = 0;
     ::waitpid(child, &status, 0);
@@ -85,7 +96,8 @@ TEST(Hdf5File, WriterKilledAtRandomMomentsLeavesTheOldFileOrACompleteNewOne) {
     else EXPECT_TRUE(g == attempt || g == newest) << "generation " << g << " after killing writer " << attempt;
     newest = g;
   }
-  EXPECT_GT(killed_mid_write, 3) << "the test must actually interrupt writers";
+  EXPECT_GE(killed_mid_write, 8) << "the test must actually interrupt writers (one write takes "
+                                  << write_us.count() << " us)";
 }
 
 TEST(Hdf5File, TruncatedFileIsAnIoErrorNamingIt) {
