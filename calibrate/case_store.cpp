@@ -9,31 +9,8 @@ namespace regoseis::calibrate {
 
 namespace fs = std::filesystem;
 
-CaseStore::CaseStore(std::string dir) : dir_(std::move(dir)) {
-  std::error_code ec;
-  fs::create_directories(dir_, ec);
-  if (ec || !fs::is_directory(dir_, ec))
-    throw IoError(dir_, "cannot create the folder for finished cases (" + ec.message() + ")",
-                  "Choose a writable output location (--out)");
-}
-
-std::string CaseStore::path_for(const std::string& id) const { return (fs::path(dir_) / (id + ".h5")).string(); }
-
-bool CaseStore::has(const std::string& id) const {
-  std::error_code ec;
-  if (!fs::exists(path_for(id), ec)) return false;
-  try {
-    io::H5Input in(path_for(id), io::Layout{kCaseLayout, kCaseLayoutVersion});
-    return in.root().has_attribute("complete");
-  } catch (const IoError&) {
-    return false;  // damaged: run it again
-  }
-}
-
-void CaseStore::put(const StoredCase& s) const {
+void write_stored_case(io::H5Group& g, const StoredCase& s) {
   const CaseResult& c = s.result;
-  io::H5Output out(path_for(s.id), io::Layout{kCaseLayout, kCaseLayoutVersion}, true);
-  io::H5Group g = out.root();
   g.attribute("id", s.id);
   g.attribute("packing", c.packing);
   g.attribute("overburden_pa", c.overburden_pa);
@@ -58,15 +35,9 @@ void CaseStore::put(const StoredCase& s) const {
   g.write("slice_peak_energy_j", c.slice_peak_energy_j);
   g.write("time_s", s.time_s);
   g.write("container_vertical_stress_pa", s.container_vertical_stress_pa);
-  g.attribute("complete", static_cast<std::int64_t>(1));
-  out.commit();
 }
 
-StoredCase CaseStore::get(const std::string& id) const {
-  io::H5Input in(path_for(id), io::Layout{kCaseLayout, kCaseLayoutVersion});
-  const io::H5InGroup g = in.root();
-  if (!g.has_attribute("complete"))
-    throw IoError(path_for(id), "the case file is incomplete", "Rerun the sweep with --resume");
+StoredCase read_stored_case(const io::H5InGroup& g) {
   StoredCase s;
   s.id = g.attribute_string("id");
   CaseResult& c = s.result;
@@ -94,6 +65,43 @@ StoredCase CaseStore::get(const std::string& id) const {
   s.time_s = g.doubles("time_s");
   s.container_vertical_stress_pa = g.doubles("container_vertical_stress_pa");
   return s;
+}
+
+CaseStore::CaseStore(std::string dir) : dir_(std::move(dir)) {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec || !fs::is_directory(dir_, ec))
+    throw IoError(dir_, "cannot create the folder for finished cases (" + ec.message() + ")",
+                  "Choose a writable output location (--out)");
+}
+
+std::string CaseStore::path_for(const std::string& id) const { return (fs::path(dir_) / (id + ".h5")).string(); }
+
+bool CaseStore::has(const std::string& id) const {
+  std::error_code ec;
+  if (!fs::exists(path_for(id), ec)) return false;
+  try {
+    io::H5Input in(path_for(id), io::Layout{kCaseLayout, kCaseLayoutVersion});
+    return in.root().has_attribute("complete");
+  } catch (const IoError&) {
+    return false;  // damaged: run it again
+  }
+}
+
+void CaseStore::put(const StoredCase& s) const {
+  io::H5Output out(path_for(s.id), io::Layout{kCaseLayout, kCaseLayoutVersion}, true);
+  io::H5Group g = out.root();
+  write_stored_case(g, s);
+  g.attribute("complete", static_cast<std::int64_t>(1));
+  out.commit();
+}
+
+StoredCase CaseStore::get(const std::string& id) const {
+  io::H5Input in(path_for(id), io::Layout{kCaseLayout, kCaseLayoutVersion});
+  const io::H5InGroup g = in.root();
+  if (!g.has_attribute("complete"))
+    throw IoError(path_for(id), "the case file is incomplete", "Rerun the sweep with --resume");
+  return read_stored_case(g);
 }
 
 }  // namespace regoseis::calibrate

@@ -9,6 +9,11 @@
 
 #include "calibrate/case_result.hpp"
 
+namespace regoseis::io {
+class H5Group;
+class H5InGroup;
+}  // namespace regoseis::io
+
 namespace regoseis::calibrate {
 
 inline constexpr const char* kCaseLayout = "regoseis-case";
@@ -21,6 +26,11 @@ struct StoredCase {
   std::vector<double> time_s;                      // after the kick
   std::vector<double> container_vertical_stress_pa;  // sigma_zz of the container
 };
+
+/// A stored case's fields in an HDF5 group: the one layout of a case, shared
+/// by the case files and the calibration file's /cases/case_K groups.
+void write_stored_case(io::H5Group& g, const StoredCase& s);
+StoredCase read_stored_case(const io::H5InGroup& g);
 
 class CaseStore {
  public:
