@@ -4,10 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(build-essential cmake git pkg-config
-  libeigen3-dev libhdf5-dev libcli11-dev libgtest-dev libgmock-dev libtomlplusplus-dev libbenchmark-dev
-  libopenmpi-dev openmpi-bin
-  python3 python3-matplotlib python3-h5py)
+mapfile -t packages < <(sed 's/#.*//; /^[[:space:]]*$/d' tools/debian-packages.txt)
 
 missing=()
 for p in "${packages[@]}"; do
