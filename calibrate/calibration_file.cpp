@@ -23,12 +23,8 @@ void write_calibration_file(const std::string& path, const Sweep& sweep, const s
                             bool overwrite) {
   io::H5Output out(path, io::Layout{laws::kCalibrationLayout, laws::kCalibrationLayoutVersion}, overwrite);
   io::H5Group root = out.root();
-  io::H5Group pv = root.group("provenance");
-  pv.attribute("version", prov.version);
-  pv.attribute("git_commit", prov.git_commit);
-  pv.attribute("date", prov.date);
+  io::H5Group pv = io::write_provenance(root, prov.version, prov.git_commit, prov.date, prov.threads);
   pv.attribute("ranks", static_cast<std::int64_t>(prov.ranks));
-  pv.attribute("threads", static_cast<std::int64_t>(prov.threads));
   pv.attribute("sweep_wall_time_s", prov.wall_time_s);
   pv.attribute("line", prov.line());
   io::H5Group sw = root.group("sweep");

@@ -48,7 +48,12 @@ Estimate mean_with_stderr(const std::vector<double>& xs) {
     if (std::isfinite(x)) v.push_back(x);
   Estimate e;
   if (v.empty()) return e;
-  const Eigen::Map<const Eigen::VectorXd> m(v.data(), static_cast<Eigen::Index>(v.size()));
+  // An Eigen-owned copy, which Eigen aligns to its vector width: over a Map
+  // of the std::vector's storage the vectorised sum peels off the elements
+  // before the first aligned address, so its rounding depended on where
+  // malloc had put the values, and the same cases gave means that differed in
+  // the last bits from process to process (seen by the MPI load test).
+  const Eigen::VectorXd m = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
   e.value = m.mean();
   if (v.size() >= 2) {
     const double n = static_cast<double>(v.size());

@@ -1,10 +1,14 @@
 #include "calibrate/sweep_runner.hpp"
 
 #include <chrono>
+#include <filesystem>
+#include <optional>
 #include <sstream>
 
+#include "column/checkpoint_file.hpp"
 #include "column/observables.hpp"
 #include "column/run_file.hpp"
+#include "common/errors.hpp"
 
 namespace regoseis::calibrate {
 
@@ -35,6 +39,36 @@ CaseResult case_result(const Sweep& s, const Case& c, const column::SettledColum
   r.wall_time_s = rec.wall_time_s;
   return r;
 }
+
+std::string settle_checkpoint_path(const CaseStore& store, const CaseGroup& group) {
+  return (std::filesystem::path(store.dir()) / ("settling_" + group.cases.front().id + ".checkpoint.h5")).string();
+}
+
+namespace {
+
+/// Settles a group's first packing, continuing the checkpoint a stopped run
+/// left, writing one on a stop and periodically, and removing it at the end.
+column::SettledColumn settle_with_checkpoints(const column::ColumnScene& scene, const std::string& path,
+                                             const SweepOptions& o) {
+  std::optional<column::Checkpoint> resume;
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) {
+    try {
+      resume = column::read_checkpoint(path, scene);
+    } catch (const IoError&) {
+      // Written for another scene (the sweep file changed) or damaged: not
+      // trusted; the settle starts afresh and replaces it.
+    }
+  }
+  column::RunControl control;
+  control.stop_requested = o.control.stop_requested;
+  control.resume_hint = o.control.resume_hint;
+  control.checkpoint_interval_s = o.checkpoint_interval_s > 0 ? o.checkpoint_interval_s : 1e300;
+  control.save_checkpoint = [&](const column::Checkpoint& ck) { column::write_checkpoint(path, scene, ck); };
+  return column::settle_column(scene, o.column_progress, control, resume ? &*resume : nullptr);
+}
+
+}  // namespace
 
 std::size_t run_sweep(const Sweep& s, const CaseStore& store, const SweepOptions& o) {
   const auto start = std::chrono::steady_clock::now();
@@ -78,13 +112,23 @@ std::size_t run_sweep(const Sweep& s, const CaseStore& store, const SweepOptions
         const std::string hist = first ? "" : history.str();
         std::optional<column::SettledColumn> cached;
         if (o.use_cache) cached = cache.load(scene, hist);
+        const std::string ck_path = settle_checkpoint_path(store, *g);
         if (cached) {
           settled = std::move(cached);
-        } else {
-          report(c.id + ": " + (first ? "settling" : "repressurizing"));
-          settled = first ? column::settle_column(scene, o.column_progress, o.control)
-                          : column::repressurize(scene, *settled, o.column_progress, o.control);
+        } else if (first) {
+          std::error_code ec;
+          report(c.id + (std::filesystem::exists(ck_path, ec) ? ": settling (from its checkpoint)" : ": settling"));
+          settled = settle_with_checkpoints(scene, ck_path, o);
           if (o.use_cache) cache.store(scene, *settled, hist);
+        } else {
+          report(c.id + ": repressurizing");
+          settled = column::repressurize(scene, *settled, o.column_progress, o.control);
+          if (o.use_cache) cache.store(scene, *settled, hist);
+        }
+        if (first) {
+          // The settle is done (or was in the cache): its checkpoint has served.
+          std::error_code ec;
+          std::filesystem::remove(ck_path, ec);
         }
         settled_pressure = c.pressure;
       }

@@ -37,6 +37,7 @@ struct CalibrateOptions {
   bool resume = false, refit = false, overwrite = false, no_cache = false;
   std::string cache_dir;
   int threads = 0;
+  double checkpoint_interval_s = 300;
 };
 
 void print_report(const std::string& path, const std::string& format) {
@@ -103,10 +104,12 @@ void run_calibrate(const CalibrateOptions& o) {
                    r.ranks, p.done, p.total, p.wall_s, eta, p.current.c_str(), tty ? "" : "\n");
     };
     // SIGINT/SIGTERM stop the case in progress between two steps; the stored
-    // cases (and the settled packings in the cache) are kept.
+    // cases (and the settled packings in the cache) are kept, and a settle in
+    // progress is checkpointed beside them (also every checkpoint interval).
     install_stop_signals();
     so.control.stop_requested = [] { return stop_requested(); };
-    so.control.resume_hint = "the finished cases are kept in " + store_dir +
+    so.checkpoint_interval_s = o.checkpoint_interval_s;
+    so.control.resume_hint = "the finished cases (and a settle in progress) are kept in " + store_dir +
                              "; run the same command with --resume to run the rest";
     calibrate::run_sweep(sweep, store, so);
     if (tty) std::fprintf(stderr, "\n");
@@ -159,6 +162,10 @@ void add_calibrate_commands(CLI::App& app) {
   c->add_option("--cache-dir", o->cache_dir, "Settled-packing cache folder (default ~/.cache/regoseis/packings)");
   c->add_flag("--no-cache", o->no_cache, "Settle every packing anew and store none");
   c->add_option("--threads", o->threads, "OpenMP threads per process (default: all)")->check(CLI::Range(1, 1024));
+  c->add_option("--checkpoint-interval-s", o->checkpoint_interval_s,
+                "Wall seconds between checkpoints of a settle in progress, kept beside the stored cases "
+                "(default 300; 0: only when stopped)")
+      ->check(CLI::NonNegativeNumber);
   c->callback([o] { run_calibrate(*o); });
 }
 

@@ -10,7 +10,8 @@ namespace regoseis::column {
 
 SnapshotWriter::SnapshotWriter(std::string h5_path, bool overwrite)
     : path_(std::move(h5_path)), overwrite_(overwrite) {
-  out_ = std::make_unique<io::H5Output>(path_, io::Layout{"regoseis-snapshots", 1}, overwrite);
+  // Streamed to disk: the frames may add up to more than memory.
+  out_ = std::make_unique<io::H5Output>(path_, io::Layout{"regoseis-snapshots", 1}, overwrite, io::H5Storage::streaming);
   io::AtomicFile check(xdmf_path_for(path_), overwrite);  // fail now, not after the run
 }
 

@@ -26,16 +26,23 @@ void fsync_path(const std::string& p, bool directory) {
   ::close(fd);
 }
 
-std::string remedy_for(int e) {
+std::string remedy_for(int e) { return remedy_for_errno(e); }
+}  // namespace
+
+std::string remedy_for_errno(int e) {
   switch (e) {
     case ENOSPC: return "The disk is full: free space or write elsewhere";
+    case EDQUOT: return "The disk quota is used up: free space or write elsewhere";
+    case EFBIG:
+      return "The file is larger than this process may write (ulimit -f) or the file system allows: "
+             "raise the limit, or write to another disk";
     case EROFS: return "The file system is read-only: choose another output folder";
     case EACCES:
     case EPERM: return "Permission denied: choose a folder you can write to";
+    case EIO: return "The disk reported an input/output error: check it, or write elsewhere";
     default: return "Check the path and the disk";
   }
 }
-}  // namespace
 
 AtomicFile::AtomicFile(std::string path, bool overwrite) : path_(std::move(path)) {
   const fs::path target(path_);
@@ -69,30 +76,38 @@ void AtomicFile::commit() {
   fsync_path(dir.empty() ? "." : dir.string(), true);
 }
 
+void AtomicFile::write_all(const void* data, std::size_t size) {
+  const int fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) {
+    const int e = errno;
+    throw IoError(path_, "cannot create a temporary file (" + errno_text(e) + ")", remedy_for(e));
+  }
+  const char* bytes = static_cast<const char*>(data);
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd, bytes + done, size - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      throw IoError(path_, "write failed (" + errno_text(e) + ")", remedy_for(e));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    const int e = errno;
+    ::close(fd);
+    throw IoError(path_, "cannot flush the file to disk (" + errno_text(e) + ")", remedy_for(e));
+  }
+  if (::close(fd) != 0) {
+    const int e = errno;
+    throw IoError(path_, "cannot flush the file to disk (" + errno_text(e) + ")", remedy_for(e));
+  }
+}
+
 void write_text_atomically(const std::string& path, const std::string& text, bool overwrite) {
   AtomicFile f(path, overwrite);
-  {
-    const int fd = ::open(f.temp_path().c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0) {
-      const int e = errno;
-      throw IoError(path, "cannot create a temporary file (" + errno_text(e) + ")", remedy_for(e));
-    }
-    std::size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        const int e = errno;
-        ::close(fd);
-        throw IoError(path, "write failed (" + errno_text(e) + ")", remedy_for(e));
-      }
-      done += static_cast<std::size_t>(n);
-    }
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
-      const int e = errno;
-      throw IoError(path, "cannot flush the file to disk (" + errno_text(e) + ")", remedy_for(e));
-    }
-  }
+  f.write_all(text.data(), text.size());
   f.commit();
 }
 

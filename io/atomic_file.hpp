@@ -2,6 +2,7 @@
 // target's folder, flushed to disk, then renamed over the target.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace regoseis::io {
@@ -19,6 +20,11 @@ class AtomicFile {
   const std::string& temp_path() const { return temp_; }
   const std::string& path() const { return path_; }
 
+  /// Writes `size` bytes as the temporary file's whole contents and flushes
+  /// them to disk; IoError naming the target, the system's reason and what to
+  /// do (a full disk, a file-size limit, ...) when it cannot.
+  void write_all(const void* data, std::size_t size);
+
   /// fsync the temporary file, rename it into place, fsync the folder.
   void commit();
 
@@ -29,6 +35,10 @@ class AtomicFile {
 
 /// Writes `text` to `path` atomically.
 void write_text_atomically(const std::string& path, const std::string& text, bool overwrite);
+
+/// What to do about a write or an open that failed with errno `e` (a full disk,
+/// a file-size limit, a read-only file system, no permission), for IoError.
+std::string remedy_for_errno(int e);
 
 /// Reads a whole file; IoError when it cannot.
 std::string read_text(const std::string& path);

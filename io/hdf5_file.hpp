@@ -1,6 +1,8 @@
 // Thin, checked access to the HDF5 files regoseis writes (runs, packings,
 // calibrations, checkpoints). Files carry a layout name and version that readers
 // check; HDF5's own errors become IoError naming the file, never a library trace.
+// Writing goes through HDF5's C interface, whose objects are closed once and
+// quietly: the C++ wrappers print to stderr when a close fails (a full disk).
 #pragma once
 
 #include <cstdint>
@@ -17,6 +19,10 @@ class Group;
 
 namespace regoseis::io {
 
+namespace detail {
+struct H5Handle;  // an open HDF5 object of the writer, closed once (hdf5_file.cpp)
+}  // namespace detail
+
 /// Which kind of file and which version of its layout (docs/file_formats.md).
 struct Layout {
   std::string name;  // "regoseis-run", "regoseis-calibration", ...
@@ -25,7 +31,7 @@ struct Layout {
 
 class H5Group {
  public:
-  explicit H5Group(std::shared_ptr<H5::Group> g, std::string file, std::string path);
+  H5Group(std::shared_ptr<detail::H5Handle> g, std::string file, std::string path);
   H5Group group(const std::string& name);  // creates
 
   void write(const std::string& name, const std::vector<double>& values);
@@ -42,22 +48,42 @@ class H5Group {
   const std::string& path() const { return path_; }
 
  private:
-  std::shared_ptr<H5::Group> g_;
+  std::shared_ptr<detail::H5Handle> g_;
   std::string file_, path_;
 };
+
+/// How an output is put together before it is renamed into place.
+enum class H5Storage {
+  /// In memory (HDF5's core driver), then written with plain write() calls at
+  /// commit(): HDF5 itself never meets a full disk, and the system's reason
+  /// reaches the IoError. The default: runs, packings, checkpoints, cases and
+  /// calibrations are of the size of the state they are made from.
+  in_memory,
+  /// Straight to the temporary file as it is written (snapshots, whose frames
+  /// may add up to more than memory).
+  streaming,
+};
+
+/// The "provenance" group every result file carries: the build's version and
+/// commit, the date and the thread count; callers add what is theirs.
+H5Group write_provenance(H5Group parent, const std::string& version, const std::string& git_commit,
+                         const std::string& date, int threads);
 
 /// An HDF5 file written atomically (temporary name, then rename on commit()).
 class H5Output {
  public:
-  H5Output(const std::string& path, const Layout& layout, bool overwrite);
+  H5Output(const std::string& path, const Layout& layout, bool overwrite, H5Storage storage = H5Storage::in_memory);
   ~H5Output();
   H5Group root();
-  /// Closes the file and renames it into place.
+  /// Closes the file and renames it into place. A write that fails (a full
+  /// disk, a file-size limit) is an IoError naming the file, the system's
+  /// reason and what to do; the temporary file is removed and the old target,
+  /// if any, is left as it was.
   void commit();
 
  private:
   AtomicFile atomic_;
-  std::unique_ptr<H5::H5File> file_;
+  std::shared_ptr<detail::H5Handle> file_;
 };
 
 class H5InGroup {

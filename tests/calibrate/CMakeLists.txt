@@ -6,3 +6,13 @@ regoseis_test(calibrate_report_test SOURCES report_test.cpp LIBS regoseis_fits)
 # leak checker of the sanitizer build.
 regoseis_test(calibrate_sweep_test SOURCES sweep_test.cpp LIBS regoseis_calibrate LABELS long)
 add_dependencies(calibrate_sweep_test regoseis)
+# Load test: 200 tiny cases under mpirun -np 2, one rank killed with SIGKILL,
+# --resume, the result compared with a serial run's (the comparison tool reads
+# two calibration files). Labelled long; skipped (77) without mpirun.
+add_executable(calibrate_compare_calibrations compare_calibrations.cpp)
+target_link_libraries(calibrate_compare_calibrations PRIVATE regoseis_calibrate regoseis_options)
+add_test(NAME LoadTest.TwoHundredCasesUnderMpirunSurviveAKilledRankAndResumeToTheSerialResult
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mpi_kill_load_test.sh $<TARGET_FILE:regoseis>
+          $<TARGET_FILE:calibrate_compare_calibrations> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(LoadTest.TwoHundredCasesUnderMpirunSurviveAKilledRankAndResumeToTheSerialResult
+  PROPERTIES LABELS long TIMEOUT 900 SKIP_RETURN_CODE 77)

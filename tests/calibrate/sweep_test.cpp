@@ -11,7 +11,9 @@
 
 #include "calibrate/case_store.hpp"
 #include "calibrate/sweep.hpp"
+#include "calibrate/sweep_runner.hpp"
 #include "common/errors.hpp"
+#include "same_cases.hpp"
 
 namespace regoseis::calibrate {
 namespace {
@@ -120,6 +122,75 @@ TEST_F(TinySweep, RunsResumesWithoutRedoingAndRefitsToTheSameLaws) {
   // The report command reads the file back.
   ASSERT_EQ(run("calibrate --report " + out.string() + " --format json", dir_ / "report.json"), 0);
   EXPECT_NE(slurp(dir_ / "report.json").find("bulk_modulus_pa"), std::string::npos);
+}
+
+/// The stored cases of a sweep's plan that are in `store`.
+std::size_t stored_cases(const Sweep& s, const CaseStore& store) {
+  std::size_t n = 0;
+  for (const auto& g : plan(s))
+    for (const auto& c : g.cases) n += store.has(c.id);
+  return n;
+}
+
+TEST_F(TinySweep, StoppedWhileSettlingResumesFromItsCheckpointBitForBit) {
+  const Sweep sw = read_sweep(sweep());
+  const std::vector<CaseGroup> groups = plan(sw);
+  const CaseGroup& group = groups.front();
+  // The uninterrupted run.
+  SweepOptions plain;
+  plain.use_cache = false;
+  const CaseStore reference((dir_ / "reference.cases").string());
+  ASSERT_EQ(run_sweep(sw, reference, plain), 4u);
+  // Stopped three times while settling, each run from the checkpoint of the
+  // stop before (the protocol polls after every step): at steps 700 and 12700
+  // of the settle phase and at step 42700, in the gravity ramp.
+  const CaseStore store((dir_ / "stopped.cases").string());
+  const std::string checkpoint = settle_checkpoint_path(store, group);
+  EXPECT_EQ(fs::path(checkpoint).parent_path(), fs::path(store.dir())) << "beside the stored cases";
+  for (const long stop_at : {700L, 12000L, 30000L}) {
+    long polls = 0;
+    SweepOptions o = plain;
+    o.checkpoint_interval_s = 0;  // on the stop only
+    o.control.stop_requested = [&polls, stop_at] { return ++polls >= stop_at; };
+    try {
+      run_sweep(sw, store, o);
+      FAIL() << "not stopped";
+    } catch (const Interrupted& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("checkpoint written"), std::string::npos) << what;
+      EXPECT_EQ(what.find("phase record"), std::string::npos) << "stopped while settling: " << what;
+    }
+    EXPECT_TRUE(fs::exists(checkpoint)) << "after a stop at poll " << stop_at;
+    EXPECT_EQ(stored_cases(sw, store), 0u);
+  }
+  ASSERT_EQ(run_sweep(sw, store, plain), 4u);
+  EXPECT_FALSE(fs::exists(checkpoint)) << "removed when the settle finished";
+  for (const auto& c : group.cases) {
+    const std::string diff = case_differences(reference.get(c.id), store.get(c.id));
+    EXPECT_EQ(diff, "") << c.id << " differs from the uninterrupted run in" << diff;
+  }
+}
+
+TEST_F(TinySweep, SettleCheckpointOfAnotherSceneIsIgnored) {
+  Sweep sw = read_sweep(sweep());
+  const CaseStore store((dir_ / "cases").string());
+  const std::string checkpoint = settle_checkpoint_path(store, plan(sw).front());
+  // A stop while settling leaves a checkpoint; then the sweep file changes
+  // the settling time: the checkpoint is not resumed, the settle starts afresh.
+  long polls = 0;
+  SweepOptions o;
+  o.use_cache = false;
+  o.control.stop_requested = [&polls] { return ++polls >= 500; };
+  EXPECT_THROW(run_sweep(sw, store, o), Interrupted);
+  ASSERT_TRUE(fs::exists(checkpoint));
+  for (auto& scene : sw.scenes) scene.protocol.settle_time_s *= 1.5;
+  o.control.stop_requested = {};
+  ASSERT_EQ(run_sweep(sw, store, o), 4u);
+  const CaseStore fresh((dir_ / "fresh.cases").string());
+  ASSERT_EQ(run_sweep(sw, fresh, o), 4u);
+  const std::vector<CaseGroup> groups = plan(sw);
+  for (const auto& c : groups.front().cases) EXPECT_EQ(case_differences(fresh.get(c.id), store.get(c.id)), "") << c.id;
+  EXPECT_FALSE(fs::exists(checkpoint));
 }
 
 TEST_F(TinySweep, TwoMpiRanksGiveTheSerialResult) {
