@@ -107,6 +107,9 @@ Sweep parse_sweep(const io::TomlDocument& doc) {
         throw scenes.error(p, "a scene file that exists (relative to the sweep's folder)", "\"" + rel + "\"" +
                            (fs::exists(scene_path, ec) ? ", which is not a regular file" : ""));
       column::ColumnScene scene = column::read_scene(scene_path.string());
+      if (scene.packing.kind == column::PackingKind::file)
+        throw scenes.error(p, "a scene that builds and settles its packing (kind rcp or hcp)",
+                           "a given packing (packing.kind = \"file\"), which a sweep cannot settle at its pressures");
       if ((scene.packing.kind == column::PackingKind::rcp) != (p == "rcp"))
         throw scenes.error(p, "a scene of kind " + p, "a scene of the other kind");
       s.scenes.push_back(scene);
@@ -162,16 +165,7 @@ Sweep parse_sweep(const io::TomlDocument& doc) {
     s.settle = sw.choice_or("settle", "pressure_path", {"pressure_path", "fresh"}) == "fresh" ? SettleMode::fresh
                                                                                               : SettleMode::pressure_path;
     // Overrides applied to every scene of the sweep.
-    if (auto ov = root.optional_table("protocol")) {
-      for (auto& scene : s.scenes) {
-        column::ProtocolSpec& pr = scene.protocol;
-        pr.wait_s = ov->number_or("wait_s", pr.wait_s, io::non_negative("s"));
-        pr.record_s = ov->number_or("record_s", pr.record_s, io::positive("s"));
-        pr.relax_max_s = ov->number_or("relax_max_s", pr.relax_max_s, io::positive("s"));
-        pr.settle_time_s = ov->number_or("settle_time_s", pr.settle_time_s, io::non_negative("s"));
-      }
-      ov->finish();
-    }
+    if (auto ov = root.optional_table("protocol")) column::read_protocol_lengths(*ov, s.scenes);
     sw.finish();
     root.finish();
     for (const auto& g : plan(s))

@@ -16,6 +16,7 @@
 #include "cli/commands.hpp"
 #include "cli/stop_signals.hpp"
 #include "column/checkpoint_file.hpp"
+#include "column/lammps_data.hpp"
 #include "column/observables.hpp"
 #include "column/protocol.hpp"
 #include "column/run_file.hpp"
@@ -42,6 +43,7 @@ struct SimulateOptions {
   std::string checkpoint;             // default: beside --out, else in the working folder
   double checkpoint_interval_s = 300;
   bool resume = false;
+  std::string export_lammps;          // the packing at the kick, as a LAMMPS data file
 };
 
 /// run.h5 -> run.checkpoint.h5; without --out, regoseis.checkpoint.h5 here.
@@ -61,6 +63,7 @@ std::string resume_command(const SimulateOptions& o, const std::string& checkpoi
   if (!o.out.empty()) c << " --out " << o.out;
   if (o.overwrite) c << " --overwrite";
   if (o.threads > 0) c << " --threads " << o.threads;
+  if (!o.export_lammps.empty()) c << " --export-lammps " << o.export_lammps;
   c << " --checkpoint " << checkpoint << " --resume";
   return c.str();
 }
@@ -127,6 +130,7 @@ void run_simulate(const SimulateOptions& o) {
   }
   // Refuse a run whose output cannot be written before spending minutes on it.
   if (!o.out.empty()) io::AtomicFile probe(o.out, o.overwrite);
+  if (!o.export_lammps.empty()) io::AtomicFile probe(o.export_lammps, o.overwrite);
   if (scene.probes.snapshots && o.out.empty())
     throw ConfigError("effects.snapshots", "--out FILE when snapshots are on (they go beside it)", "no --out");
 
@@ -155,13 +159,26 @@ void run_simulate(const SimulateOptions& o) {
   const column::PackingCache cache(o.cache_dir.empty() ? column::default_cache_dir() : o.cache_dir);
   std::optional<column::SettledColumn> settled;
   bool from_cache = false;
-  if (!o.no_cache && !resume_from) {
+  // A given packing is not settled: there is nothing worth caching.
+  const bool cacheable = !o.no_cache && scene.packing.kind != column::PackingKind::file;
+  if (cacheable && !resume_from) {
     settled = cache.load(scene);
     from_cache = settled.has_value();
   }
   if (!settled) {
     settled = column::settle_column(scene, progress, control, resume_from ? &*resume_from : nullptr);
-    if (!o.no_cache) cache.store(scene, *settled);
+    if (cacheable) cache.store(scene, *settled);
+  }
+  if (!o.export_lammps.empty()) {
+    // The settled packing before the kick, so that a peer code (LAMMPS) or a
+    // scene with packing.kind = "file" runs the very same grains.
+    const dem::SimulationState& st = settled->state;
+    const column::LammpsBox box{0, settled->settings.domain.lx, 0, settled->settings.domain.ly,
+                                settled->settings.domain.bottom_z, st.top.z};
+    column::write_lammps_data(o.export_lammps, st.particles, box,
+                              "settled packing of " + o.scene + " before the kick (key " + column::packing_key(scene) +
+                                  ")",
+                              o.overwrite);
   }
   std::unique_ptr<column::SnapshotWriter> snapshots;
   column::SnapshotCallback snap;
@@ -187,7 +204,9 @@ void run_simulate(const SimulateOptions& o) {
   if (o.format == "json") {
     json::Value d = json::Value::object();
     d["scene"] = o.scene;
-    d["packing"] = scene.packing.kind == column::PackingKind::rcp ? "rcp" : "hcp";
+    d["packing"] = column::packing_kind_name(scene.packing.kind);
+    if (scene.packing.kind == column::PackingKind::file) d["packing_file"] = scene.packing.file;
+    if (!o.export_lammps.empty()) d["exported_packing"] = o.export_lammps;
     d["grains"] = static_cast<long>(grains);
     d["overburden_pa"] = scene.protocol.overburden_pa;
     d["kick_speed_m_s"] = scene.protocol.kick_speed_m_s;
@@ -233,14 +252,18 @@ void run_simulate(const SimulateOptions& o) {
     return;
   }
   std::ostringstream s;
-  s << "regoseis simulate: " << o.scene << " (" << (scene.packing.kind == column::PackingKind::rcp ? "rcp" : "hcp")
+  s << "regoseis simulate: " << o.scene << " (" << column::packing_kind_name(scene.packing.kind)
     << ", " << grains << " grains), overburden " << fmt(scene.protocol.overburden_pa) << " Pa, kick "
     << fmt(scene.protocol.kick_speed_m_s) << " m/s\n";
   s << "  made by " << version_line() << ", " << prov.threads << " thread(s), seed " << scene.packing.seed << "\n";
-  s << "Packing   " << (from_cache ? "from the cache (key " + prov.packing_key + ")"
-                                   : "settled in " + fmt(settled->settle_wall_time_s, "%.1f") + " s (" +
-                                         std::to_string(settled->settle_steps) + " steps)")
-    << "\n";
+  if (scene.packing.kind == column::PackingKind::file)
+    s << "Packing   given: " << scene.packing.file << " (walls fixed at z = " << fmt(scene.packing.bottom_wall_z_m, "%.6g")
+      << " and " << fmt(scene.packing.top_wall_z_m, "%.6g") << " m; not settled)\n";
+  else
+    s << "Packing   " << (from_cache ? "from the cache (key " + prov.packing_key + ")"
+                                     : "settled in " + fmt(settled->settle_wall_time_s, "%.1f") + " s (" +
+                                           std::to_string(settled->settle_steps) + " steps)")
+      << "\n";
   for (const auto& ph : settled->phases)
     s << "  " << column::phase_name(ph.phase) << ": " << fmt(ph.simulated_s, "%.4g") << " s simulated, " << ph.steps
       << " steps, " << fmt(ph.wall_s, "%.1f") << " s; then kinetic " << fmt(ph.kinetic_energy_j, "%.3g")
@@ -276,6 +299,7 @@ void run_simulate(const SimulateOptions& o) {
   for (double t : obs.slice_arrival_time_s) s << ' ' << (std::isfinite(t) ? fmt(1e3 * t, "%.3f") : std::string("-"));
   s << "\n";
   if (!o.out.empty()) s << "Output    " << o.out << "\n";
+  if (!o.export_lammps.empty()) s << "Packing   written to " << o.export_lammps << " (LAMMPS data file)\n";
   if (snapshots)
     s << "Snapshots " << snapshots->frames() << " frames in " << snapshot_path(o.out) << " (open "
       << column::SnapshotWriter::xdmf_path_for(snapshot_path(o.out)) << " in ParaView)\n";
@@ -302,6 +326,9 @@ void add_column_commands(CLI::App& app) {
   sim->add_option("--checkpoint-interval-s", o->checkpoint_interval_s,
                   "Wall seconds between periodic checkpoints (default 300; 0: only when stopped)")
       ->check(CLI::NonNegativeNumber);
+  sim->add_option("--export-lammps", o->export_lammps,
+                  "Also write the packing at the kick (settled, before the kick) as a LAMMPS data file "
+                  "(atom_style sphere), for LAMMPS or a scene with packing.kind = \"file\"");
   sim->add_flag("--resume", o->resume,
                 "Continue from the checkpoint of an interrupted run (SIGINT/SIGTERM write one and exit with 75)");
   sim->callback([o] { run_simulate(*o); });

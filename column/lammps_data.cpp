@@ -1,6 +1,7 @@
 #include "column/lammps_data.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
@@ -28,8 +29,8 @@ void write_lammps_data(const std::string& path, const dem::ParticleStore& p, con
     const std::size_t i = idx[id];
     const double d = 2 * p.radius[i];
     const double rho = p.mass[i] / (std::numbers::pi / 6 * d * d * d);
-    const double x = p.x[i] + p.image_x[i] * (b.xhi - b.xlo), y = p.y[i] + p.image_y[i] * (b.yhi - b.ylo);
-    s << id + 1 << " 1 " << d << ' ' << rho << ' ' << x << ' ' << y << ' ' << p.z[i] << '\n';
+    s << id + 1 << " 1 " << d << ' ' << rho << ' ' << p.x[i] << ' ' << p.y[i] << ' ' << p.z[i] << ' '
+      << p.image_x[i] << ' ' << p.image_y[i] << " 0\n";
   }
   s << "\nVelocities\n\n";
   for (std::size_t id = 0; id < p.size(); ++id) {
@@ -54,6 +55,7 @@ LammpsData read_lammps_data(const std::string& path) {
   std::string section;
   struct Row {
     double d, rho, x, y, z, vx = 0, vy = 0, vz = 0, wx = 0, wy = 0, wz = 0;
+    int ix = 0, iy = 0;
     bool seen = false;
   };
   std::vector<Row> rows;
@@ -100,6 +102,14 @@ LammpsData read_lammps_data(const std::string& path) {
       if (!(ls >> type >> r.d >> r.rho >> r.x >> r.y >> r.z))
         fail("'id type diameter density x y z'", line);
       if (!(r.d > 0) || !(r.rho > 0)) fail("a positive diameter and density", line);
+      // Optional image flags ix iy iz (a z image means nothing between walls).
+      long ix = 0, iy = 0, iz = 0;
+      if (ls >> ix) {
+        if (!(ls >> iy >> iz)) fail("'id type diameter density x y z [ix iy iz]'", line);
+        if (iz != 0) fail("image flag iz = 0 (z is bounded by walls)", line);
+        if (std::labs(ix) > 1000000 || std::labs(iy) > 1000000) fail("image flags within +-1e6", line);
+        r.ix = static_cast<int>(ix), r.iy = static_cast<int>(iy);
+      }
       r.seen = true;
     } else {
       if (!(ls >> r.vx >> r.vy >> r.vz)) fail("'id vx vy vz [wx wy wz]'", line);
@@ -111,10 +121,33 @@ LammpsData read_lammps_data(const std::string& path) {
     if (!r.seen) fail("every atom listed in the Atoms section", "a missing atom");
     out.grains.add(r.x, r.y, r.z, 0.5 * r.d, r.rho);
     const std::size_t k = out.grains.size() - 1;
+    out.grains.image_x[k] = r.ix, out.grains.image_y[k] = r.iy;
     out.grains.vx[k] = r.vx, out.grains.vy[k] = r.vy, out.grains.vz[k] = r.vz;
     out.grains.wx[k] = r.wx, out.grains.wy[k] = r.wy, out.grains.wz[k] = r.wz;
   }
   return out;
+}
+
+std::string lammps_data_digest(const LammpsData& data) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
+  auto mix = [&h](const void* bytes, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(bytes);
+    for (std::size_t k = 0; k < n; ++k) {
+      h ^= c[k];
+      h *= 1099511628211ull;
+    }
+  };
+  const LammpsBox& b = data.box;
+  for (double v : {b.xlo, b.xhi, b.ylo, b.yhi, b.zlo, b.zhi}) mix(&v, sizeof v);
+  const dem::ParticleStore& p = data.grains;
+  const std::size_t n = p.size();
+  mix(&n, sizeof n);
+  for (const std::vector<double>* a : {&p.x, &p.y, &p.z, &p.radius, &p.mass, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz})
+    mix(a->data(), a->size() * sizeof(double));
+  for (const std::vector<std::int32_t>* a : {&p.image_x, &p.image_y}) mix(a->data(), a->size() * sizeof(std::int32_t));
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
 }
 
 }  // namespace regoseis::column

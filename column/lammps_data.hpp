@@ -14,7 +14,11 @@ struct LammpsBox {
 };
 
 /// Writes grains (SI units, LAMMPS `units si`) with their velocities and
-/// angular velocities. `density_kg_m3` per grain is derived from mass and radius.
+/// angular velocities, in id order, every number with 17 significant digits
+/// (%.17g: a double reads back bit for bit). x and y are written as they lie in
+/// the cell, with their periodic image flags (ix iy 0), so the unwrapped
+/// coordinate is kept and the wrapped one is not rounded. `density_kg_m3` per
+/// grain is derived from mass and radius.
 void write_lammps_data(const std::string& path, const dem::ParticleStore& grains, const LammpsBox& box,
                        const std::string& title, bool overwrite);
 
@@ -23,8 +27,13 @@ struct LammpsData {
   LammpsBox box;
 };
 
-/// Reads an atom_style sphere data file. Throws ConfigError (file:line) on a
-/// malformed line and IoError when the file cannot be read.
+/// Reads an atom_style sphere data file (image flags optional). Throws
+/// ConfigError (file:line) on a malformed line and IoError when the file cannot be read.
 LammpsData read_lammps_data(const std::string& path);
+
+/// Hex digest (FNV-1a 64) of a packing's content: the box and every grain's
+/// position, image, radius, mass and velocities, bit for bit. Identifies a run
+/// that starts from a file by what the file holds, not by its name.
+std::string lammps_data_digest(const LammpsData& data);
 
 }  // namespace regoseis::column

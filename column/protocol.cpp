@@ -38,13 +38,12 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-double mean_cube_diameter(const PackingSpec& p) {
-  // E[d^3] for d uniform in [a, b]: (b^4 - a^4) / (4 (b - a)).
-  const double a = p.diameter_min_m, b = p.diameter_max_m;
-  return b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
-}
-
 double mean_diameter(const ColumnScene& s) {
+  if (s.packing.kind == PackingKind::file) {
+    double sum = 0;
+    for (double r : s.packing.data->grains.radius) sum += 2 * r;
+    return sum / static_cast<double>(s.packing.data->grains.size());
+  }
   return s.packing.kind == PackingKind::rcp ? 0.5 * (s.packing.diameter_min_m + s.packing.diameter_max_m)
                                             : s.packing.diameter_m;
 }
@@ -198,7 +197,24 @@ InitialColumn build_initial_column(const ColumnScene& scene) {
   const PackingSpec& p = scene.packing;
   const double rho = scene.material.density_kg_m3;
   InitialColumn c;
-  if (p.kind == PackingKind::hcp) {
+  if (p.kind == PackingKind::file) {
+    // The given grains as they stand (positions, radii, velocities, images),
+    // with masses from the scene's density (validate() checked that the file's
+    // agree), the cell shifted to start at x = y = 0 (no shift when it does:
+    // the grains stay bit for bit those of the file).
+    const ParticleStore& g = p.data->grains;
+    const LammpsBox& b = p.data->box;
+    c.lx = b.xhi - b.xlo;
+    c.ly = b.yhi - b.ylo;
+    c.top_z = p.top_wall_z_m;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      c.grains.add(b.xlo == 0 ? g.x[i] : g.x[i] - b.xlo, b.ylo == 0 ? g.y[i] : g.y[i] - b.ylo, g.z[i], g.radius[i], rho);
+      const std::size_t k = c.grains.size() - 1;
+      c.grains.image_x[k] = g.image_x[i], c.grains.image_y[k] = g.image_y[i];
+      c.grains.vx[k] = g.vx[i], c.grains.vy[k] = g.vy[i], c.grains.vz[k] = g.vz[i];
+      c.grains.wx[k] = g.wx[i], c.grains.wy[k] = g.wy[i], c.grains.wz[k] = g.wz[i];
+    }
+  } else if (p.kind == PackingKind::hcp) {
     // Exactly touching lattice, bottom layer on the bottom wall.
     HcpLattice h = hcp_lattice(p.sites_x, p.sites_y, p.layers, p.diameter_m, p.diameter_m, 0.0, rho);
     c.grains = std::move(h.grains);
@@ -208,9 +224,9 @@ InitialColumn build_initial_column(const ColumnScene& scene) {
   } else {
     // Size a square cell so that the settled column stands about the target
     // height, then pack the grains at random, a little looser (0.58), in a taller box.
-    const double volume = p.grains * std::numbers::pi / 6 * mean_cube_diameter(p);
+    const double volume = random_grain_volume_m3(p);
     const double area = volume / (p.settled_packing_fraction * p.target_height_m);
-    c.lx = c.ly = std::sqrt(area);
+    c.lx = c.ly = cell_width_m(scene);  // sqrt(area)
     const double reach = 3 * (p.diameter_max_m + scene.numerics.skin_m);
     if (c.lx < reach)
       throw ConfigError("packing.grains", "enough grains for a periodic cell at least " + format_value(reach) +
@@ -475,9 +491,36 @@ SettledColumn finish(const Simulation& sim, const ColumnScene& scene, const Prot
 
 namespace {
 
+/// A given packing (kind file) starts at the wait: walls fixed at the scene's
+/// heights, no gravity, no drag, no piston, the wave's restitution; the
+/// settling phases are not run (their cursor says they are done).
+Simulation given_packing_simulation(const ColumnScene& scene, ProtocolCursor& cur) {
+  InitialColumn column = build_initial_column(scene);
+  SimulationSettings s;
+  s.contact = scene.contact_model(scene.contact.wave_restitution, false);
+  s.domain.lx = column.lx;
+  s.domain.ly = column.ly;
+  s.domain.bottom_z = scene.packing.bottom_wall_z_m;
+  s.domain.top.mode = TopWallMode::fixed;
+  s.domain.top.z = scene.packing.top_wall_z_m;
+  s.neighbors.skin_m = scene.numerics.skin_m;
+  s.gravity = Vec3{0, 0, 0};
+  s.background_damping = 0;
+  s.time_step_s = automatic_time_step(column.grains, scene.material, 1.0, scene.numerics.time_step_fraction).time_step_s;
+  Simulation sim(s, std::move(column.grains));
+  cur = ProtocolCursor{};
+  cur.phase = Phase::wait;
+  cur.column_mass_kg = total_mass(sim.particles());
+  cur.piston_mass_kg = 0;
+  cur.initial_top_m = scene.packing.top_wall_z_m;
+  cur.start_pressure_pa = scene.protocol.overburden_pa;
+  return sim;
+}
+
 /// The simulation a protocol starts with: the scene's initial column at the
 /// settling restitution, under gravity, beneath the falling lid.
 Simulation initial_simulation(const ColumnScene& scene, ProtocolCursor& cur) {
+  if (scene.packing.kind == PackingKind::file) return given_packing_simulation(scene, cur);
   InitialColumn column = build_initial_column(scene);
   const PistonChoice piston = choose_piston(scene, column);
   const ProtocolSpec& pr = scene.protocol;
@@ -589,6 +632,9 @@ SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& pr
 
 SettledColumn repressurize(const ColumnScene& scene, const SettledColumn& from, const ProgressCallback& progress,
                            const RunControl& control) {
+  if (scene.packing.kind == PackingKind::file || from.settings.domain.top.mode != TopWallMode::piston)
+    throw ConfigError("packing.kind", "a packing settled beneath a piston (rcp or hcp) to change its pressure",
+                      "a given packing between fixed walls");
   const auto start = Clock::now();
   Simulation sim(from.settings, from.state);
   // Back to the settling restitution for the pressure change and the relaxation.
@@ -635,6 +681,9 @@ WaveRecord run_wave(const ColumnScene& scene, const SettledColumn& settled, cons
   const auto start = Clock::now();
   const ProtocolSpec& pr = scene.protocol;
   Simulation sim(settled.settings, settled.state);
+  // The wave runs with the scene's Verlet skin: a packing settled with another
+  // skin gets its list rebuilt in the first step (springs carry over by identity).
+  if (settled.settings.neighbors.skin_m != scene.numerics.skin_m) sim.set_skin(scene.numerics.skin_m);
   sim.set_contact_model(scene.contact_model(scene.contact.wave_restitution, true));
 
   // The step: the collision time at the kick speed plus the static overlaps'

@@ -53,7 +53,7 @@ struct SettledColumn {
   dem::SimulationSettings settings;  // as at the end of the wait
   dem::SimulationState state;
   PackingReport report;
-  double settle_wall_time_s = 0;     // how long settling took (0 when loaded)
+  double settle_wall_time_s = 0;     // how long settling took (from the cache: when it settled)
   std::int64_t settle_steps = 0;
   double piston_mass_kg = 0;
   double piston_damping_n_s_m = 0;   // critical damping at P (the piston gets a fraction)

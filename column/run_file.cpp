@@ -19,8 +19,13 @@ std::string packing_key_text(const ColumnScene& s, const std::string& history) {
   t.precision(17);
   const PackingSpec& p = s.packing;
   t << "code " << build_info().version << ' ' << build_info().git_commit << '\n';
-  t << "packing " << (p.kind == PackingKind::rcp ? "rcp" : "hcp");
-  if (p.kind == PackingKind::rcp)
+  t << "packing " << packing_kind_name(p.kind);
+  if (p.kind == PackingKind::file)
+    // The grains themselves (a digest of what the file holds), not its name:
+    // the same packing under another name is the same run, an edited file is not.
+    t << " digest " << (p.data ? lammps_data_digest(*p.data) : std::string("none")) << " walls " << p.bottom_wall_z_m
+      << ' ' << p.top_wall_z_m;
+  else if (p.kind == PackingKind::rcp)
     t << " grains " << p.grains << " d " << p.diameter_min_m << ' ' << p.diameter_max_m << " height "
       << p.target_height_m << " phi " << p.settled_packing_fraction << " seed " << p.seed;
   else
@@ -131,6 +136,7 @@ std::optional<SettledColumn> PackingCache::load(const ColumnScene& scene, const 
     s.settings = read_settings(g.group("settings"));
     s.state = read_state(g.group("state"));
     s.report = read_report(g.group("report"));
+    s.settle_wall_time_s = g.attribute_double("settle_wall_time_s");
     s.settle_steps = g.attribute_int("settle_steps");
     s.piston_mass_kg = g.attribute_double("piston_mass_kg");
     s.piston_damping_n_s_m = g.attribute_double("piston_damping_n_s_m");
@@ -158,11 +164,7 @@ void write_run_file(const std::string& path, const ColumnScene& scene, const Set
                     const WaveRecord& rec, const Observables& o, const RunProvenance& prov, bool overwrite) {
   io::H5Output out(path, io::Layout{kRunLayout, kRunLayoutVersion}, overwrite);
   io::H5Group root = out.root();
-  io::H5Group pv = root.group("provenance");
-  pv.attribute("version", prov.version);
-  pv.attribute("git_commit", prov.git_commit);
-  pv.attribute("date", prov.date);
-  pv.attribute("threads", static_cast<std::int64_t>(prov.threads));
+  io::H5Group pv = io::write_provenance(root, prov.version, prov.git_commit, prov.date, prov.threads);
   pv.attribute("time_step_s", rec.time_step_s);
   pv.attribute("seed", static_cast<std::int64_t>(scene.packing.seed));
   pv.attribute("packing_from_cache", static_cast<std::int64_t>(prov.packing_from_cache));
@@ -172,7 +174,11 @@ void write_run_file(const std::string& path, const ColumnScene& scene, const Set
   sc.attribute("name", scene.name);
   sc.attribute("file", scene.source_file);
   sc.write_text("text", scene.source_text);
-  sc.attribute("packing", scene.packing.kind == PackingKind::rcp ? "rcp" : "hcp");
+  sc.attribute("packing", packing_kind_name(scene.packing.kind));
+  if (scene.packing.kind == PackingKind::file) {
+    sc.attribute("packing_file", scene.packing.file);
+    sc.attribute("packing_digest", scene.packing.data ? lammps_data_digest(*scene.packing.data) : std::string());
+  }
   sc.attribute("overburden_pa", scene.protocol.overburden_pa);
   sc.attribute("kick_speed_m_s", scene.protocol.kick_speed_m_s);
   sc.attribute("tensile_strength_pa", scene.contact.tensile_strength_pa);

@@ -32,7 +32,84 @@ constexpr double kMaxPistonToColumnMass = 1e3;
 
 bool within(double v, double lo, double hi) { return v >= lo && v <= hi; }  // false for NaN
 
+/// A given packing: grains of sensible sizes and of the scene's density, in a
+/// box, between walls that cut none of them (an overlap up to 5% of a radius,
+/// the simulation's limit, is a loaded contact, not a cut).
+void validate_file_packing(const PackingSpec& p, const dem::Material& material) {
+  if (!p.data || p.data->grains.size() == 0)
+    throw ConfigError("packing.file", "a packing read from a LAMMPS data file", "no grains");
+  const dem::ParticleStore& g = p.data->grains;
+  const std::string where = p.file.empty() ? std::string("the packing") : p.file;
+  require(static_cast<double>(g.size()) <= kMaxGrains, "packing.file", "at most 1e7 grains",
+          static_cast<double>(g.size()));
+  const double d_min = p.smallest_diameter_m(), d_max = p.largest_diameter_m();
+  if (!within(d_min, kMinDiameterM, kMaxDiameterM) || !within(d_max, kMinDiameterM, kMaxDiameterM))
+    throw ConfigError("packing.file", "grain diameters in [1e-6, 10] m",
+                      format_value(d_min) + " to " + format_value(d_max) + " m in " + where);
+  // The file's densities must be the scene's: LAMMPS takes them from the file,
+  // regoseis from [material], and a peer comparison needs the same grains.
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double rho = g.mass[i] / (4.0 / 3.0 * std::numbers::pi * g.radius[i] * g.radius[i] * g.radius[i]);
+    if (!(std::fabs(rho / material.density_kg_m3 - 1) <= 1e-9))
+      throw ConfigError("material.density_kg_m3",
+                        "the density of the grains in " + where + " (atom " + std::to_string(i + 1) + ": " +
+                            format_value(rho) + " kg/m^3)",
+                        format_value(material.density_kg_m3));
+  }
+  const LammpsBox& b = p.data->box;
+  if (!(b.xhi > b.xlo) || !(b.yhi > b.ylo) || !std::isfinite(b.xhi - b.xlo) || !std::isfinite(b.yhi - b.ylo))
+    throw ConfigError("packing.file", "a data file with an x-y box of positive size (xlo xhi, ylo yhi)",
+                      format_value(b.xhi - b.xlo) + " m x " + format_value(b.yhi - b.ylo) + " m in " + where);
+  require(std::isfinite(p.bottom_wall_z_m), "packing.bottom_wall_z_m", "a finite height [m]", p.bottom_wall_z_m);
+  require(std::isfinite(p.top_wall_z_m) && p.top_wall_z_m > p.bottom_wall_z_m, "packing.top_wall_z_m",
+          "a top wall above the bottom wall (at " + format_value(p.bottom_wall_z_m) + " m) [m]", p.top_wall_z_m);
+  std::size_t low = 0, high = 0;  // the grains reaching furthest through each wall, in radii
+  double low_cut = -1e300, high_cut = -1e300;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double below = (p.bottom_wall_z_m - (g.z[i] - g.radius[i])) / g.radius[i];
+    const double above = ((g.z[i] + g.radius[i]) - p.top_wall_z_m) / g.radius[i];
+    if (below > low_cut) low_cut = below, low = i;
+    if (above > high_cut) high_cut = above, high = i;
+  }
+  constexpr double kCut = 0.05;  // SimulationSettings::overlap_limit
+  if (!(low_cut <= kCut))
+    throw ConfigError("packing.bottom_wall_z_m",
+                      "a bottom wall that cuts no grain (overlaps at most 5% of a radius); atom " +
+                          std::to_string(low + 1) + " of " + where + " reaches down to z = " +
+                          format_value(g.z[low] - g.radius[low]) + " m",
+                      format_value(p.bottom_wall_z_m));
+  if (!(high_cut <= kCut))
+    throw ConfigError("packing.top_wall_z_m",
+                      "a top wall that cuts no grain (overlaps at most 5% of a radius); atom " +
+                          std::to_string(high + 1) + " of " + where + " reaches up to z = " +
+                          format_value(g.z[high] + g.radius[high]) + " m",
+                      format_value(p.top_wall_z_m));
+}
+
 }  // namespace
+
+const char* packing_kind_name(PackingKind k) {
+  switch (k) {
+    case PackingKind::rcp: return "rcp";
+    case PackingKind::hcp: return "hcp";
+    case PackingKind::file: return "file";
+  }
+  return "?";
+}
+
+double PackingSpec::smallest_diameter_m() const {
+  if (kind == PackingKind::rcp) return diameter_min_m;
+  if (kind == PackingKind::hcp) return diameter_m;
+  if (!data || data->grains.size() == 0) return 0;
+  return 2 * *std::min_element(data->grains.radius.begin(), data->grains.radius.end());
+}
+
+double PackingSpec::largest_diameter_m() const {
+  if (kind == PackingKind::rcp) return diameter_max_m;
+  if (kind == PackingKind::hcp) return diameter_m;
+  if (!data || data->grains.size() == 0) return 0;
+  return 2 * *std::max_element(data->grains.radius.begin(), data->grains.radius.end());
+}
 
 void ColumnScene::validate() const {
   material.validate();
@@ -54,6 +131,8 @@ void ColumnScene::validate() const {
     require(std::isfinite(p.settled_packing_fraction) && p.settled_packing_fraction > 0.3 &&
                 p.settled_packing_fraction < 0.75,
             "packing.settled_packing_fraction", "a packing fraction in (0.3, 0.75) [-]", p.settled_packing_fraction);
+  } else if (p.kind == PackingKind::file) {
+    validate_file_packing(p, material);
   } else {
     require(p.sites_x >= 1 && p.sites_x <= 10000, "packing.sites_x", "an integer in [1, 10000]", p.sites_x);
     require(p.sites_y >= 2 && p.sites_y <= 10000 && p.sites_y % 2 == 0, "packing.sites_y",
@@ -138,8 +217,8 @@ void ColumnScene::validate() const {
           "a fraction of the collision time in [1e-6, 0.1] [-]", n.quiet_time_step_fraction);
   if (n.time_step_s)
     require(finite_positive(*n.time_step_s), "numerics.time_step_s", "a time step > 0 [s]", *n.time_step_s);
-  const double d_min = p.kind == PackingKind::rcp ? p.diameter_min_m : p.diameter_m;
-  const double d_max = p.kind == PackingKind::rcp ? p.diameter_max_m : p.diameter_m;
+  const double d_min = p.smallest_diameter_m();
+  const double d_max = p.largest_diameter_m();
   require(finite_positive(n.skin_m) && n.skin_m <= d_min, "numerics.skin_m",
           "a Verlet skin in (0, smallest diameter] [m]", n.skin_m);
   require(probes.slice_thickness_m >= d_min, "probes.slice_thickness_m",
@@ -163,13 +242,20 @@ void ColumnScene::validate() const {
             p.sites_y);
     column_mass_kg = static_cast<double>(p.sites_x) * p.sites_y * p.layers *
                      dem::sphere_mass(0.5 * p.diameter_m, material.density_kg_m3);
+  } else if (p.kind == PackingKind::file) {
+    const LammpsBox& b = p.data->box;
+    for (double w : {b.xhi - b.xlo, b.yhi - b.ylo})
+      if (!(w >= reach))
+        throw ConfigError("packing.file",
+                          "a periodic cell at least 3 x (largest diameter + skin) = " + format_value(reach) +
+                              " m wide and deep (the data file's x-y box)",
+                          format_value(b.xhi - b.xlo) + " m x " + format_value(b.yhi - b.ylo) + " m in " + p.file);
+    for (double m : p.data->grains.mass) column_mass_kg += m;
   } else {
     // The random packing's square cell holds the grains' volume at the settled
     // packing fraction over the target height (column/protocol.cpp).
-    const double a = p.diameter_min_m, b = p.diameter_max_m;
-    const double mean_cube = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
-    const double volume = p.grains * std::numbers::pi / 6 * mean_cube;
-    const double side = std::sqrt(volume / (p.settled_packing_fraction * p.target_height_m));
+    const double volume = random_grain_volume_m3(p);
+    const double side = cell_width_m(*this);
     if (!(side >= reach))
       throw ConfigError("packing.grains",
                         "enough grains for a periodic cell at least 3 x (largest diameter + skin) = " +
@@ -215,6 +301,22 @@ dem::ContactModel ColumnScene::contact_model(double restitution, bool ledger) co
   m.tensile_strength_pa = contact.tensile_strength_pa;
   m.energy_ledger = ledger;
   return m;
+}
+
+double random_grain_volume_m3(const PackingSpec& p) {
+  // E[d^3] for d uniform in [a, b]: (b^4 - a^4) / (4 (b - a)).
+  const double a = p.diameter_min_m, b = p.diameter_max_m;
+  const double mean_cube = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
+  return p.grains * std::numbers::pi / 6 * mean_cube;
+}
+
+double cell_width_m(const ColumnScene& scene) {
+  const PackingSpec& p = scene.packing;
+  if (p.kind == PackingKind::hcp) return p.sites_x * p.diameter_m;
+  if (p.kind == PackingKind::file) return p.data ? p.data->box.xhi - p.data->box.xlo : 0.0;
+  // The square cell holds the grains' volume at the settled packing fraction
+  // over the target height.
+  return std::sqrt(random_grain_volume_m3(p) / (p.settled_packing_fraction * p.target_height_m));
 }
 
 ColumnScene study_hcp_scene(double overburden_pa, double kick_speed_m_s) {

@@ -4,15 +4,21 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "column/lammps_data.hpp"
 #include "dem_core/contact_model.hpp"
 #include "dem_core/material.hpp"
 
 namespace regoseis::column {
 
-enum class PackingKind { rcp, hcp };
+// rcp and hcp are built and settled here; file is a given packing (a LAMMPS
+// data file, e.g. settled elsewhere) that runs as it stands: fixed walls, no
+// settling, no gravity.
+enum class PackingKind { rcp, hcp, file };
+const char* packing_kind_name(PackingKind k);  // "rcp", "hcp", "file"
 
 struct PackingSpec {
   PackingKind kind = PackingKind::hcp;
@@ -30,6 +36,16 @@ struct PackingSpec {
   int sites_y = 10;
   int layers = 40;
   double diameter_m = 0.025;
+  // A given packing (kind file), read at the edge (scene_file.cpp): the grains
+  // in the data file's order with the scene's material density, in a periodic
+  // cell from the file's x-y box (shifted to start at 0), between fixed walls.
+  std::string file;                          // the data file as the scene names it
+  std::shared_ptr<const LammpsData> data;    // its grains and box
+  double bottom_wall_z_m = 0;                // bottom wall's face [m] (default: the file's zlo)
+  double top_wall_z_m = 0;                   // top wall's face [m] (default: the file's zhi)
+  /// Smallest and largest grain diameter of the packing [m].
+  double smallest_diameter_m() const;
+  double largest_diameter_m() const;
 };
 
 struct ContactSpec {
@@ -110,6 +126,12 @@ struct ColumnScene {
   /// The contact model for a phase (restitution set; ledger on for the wave).
   dem::ContactModel contact_model(double restitution, bool ledger) const;
 };
+
+/// The grains' total volume of a random packing [m^3] (diameters uniform in
+/// [min, max]) and the periodic cell's width along x [m], as
+/// build_initial_column makes them (a random packing's cell is square).
+double random_grain_volume_m3(const PackingSpec& p);
+double cell_width_m(const ColumnScene& scene);
 
 /// The study's scenes: its crystal (9 x 10 x 40 = 3600 grains of 2.5 cm) and
 /// its random packing (3120 grains, 2-3 cm), basalt, at overburden P and kick v.

@@ -1,12 +1,52 @@
 #include "column/scene_file.hpp"
 
 #include <filesystem>
+#include <memory>
+#include <vector>
 
 #include "common/errors.hpp"
 
 namespace regoseis::column {
 
 using io::Bounds;
+
+namespace {
+
+/// Keys that only settling reads, refused for a file packing with the reason.
+void reject_settling_keys(io::TomlTable& t, const std::vector<std::string>& keys) {
+  t.allow(keys);
+  for (const std::string& k : keys)
+    if (t.has(k))
+      throw t.error(k, "no settling keys for packing.kind = \"file\" (the packing runs as given: fixed walls, "
+                       "no gravity, no piston)",
+                    "a settling key");
+}
+
+/// [packing] kind = "file": the data file (relative to the scene file), read
+/// here at the edge, and the walls (default: the file's zlo and zhi).
+void read_file_packing(io::TomlTable& pk, const std::string& scene_path, PackingSpec& p) {
+  p.file = pk.string("file");
+  std::filesystem::path path(p.file);
+  if (path.is_relative()) path = std::filesystem::path(scene_path).parent_path() / path;
+  std::error_code ec;
+  if (p.file.empty() || !std::filesystem::is_regular_file(path, ec))
+    throw pk.error("file", "an existing LAMMPS data file (atom_style sphere; a path relative to the scene file)",
+                   "'" + p.file + "' (" + path.string() + " does not exist or is not a file)");
+  try {
+    p.data = std::make_shared<const LammpsData>(read_lammps_data(path.string()));
+  } catch (const IoError& e) {
+    throw pk.error("file", "a readable LAMMPS data file", e.what());
+  }
+  p.bottom_wall_z_m = pk.number_or("bottom_wall_z_m", p.data->box.zlo, io::any_number("m"));
+  p.top_wall_z_m = pk.number_or("top_wall_z_m", p.data->box.zhi, io::any_number("m"));
+  pk.allow({"grains", "diameter_min_m", "diameter_max_m", "target_height_m", "settled_packing_fraction", "seed",
+            "sites_x", "sites_y", "layers", "diameter_m"});
+  for (const char* k : {"grains", "diameter_min_m", "diameter_max_m", "target_height_m", "settled_packing_fraction",
+                        "seed", "sites_x", "sites_y", "layers", "diameter_m"})
+    if (pk.has(k)) throw pk.error(k, "no rcp or hcp keys in a file packing (the file holds the grains)", "a generator key");
+}
+
+}  // namespace
 
 ColumnScene read_scene(const std::string& path) { return parse_scene(io::TomlDocument::parse_file(path)); }
 
@@ -21,8 +61,12 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
 
     io::TomlTable pk = root.table("packing");
     PackingSpec& p = s.packing;
-    p.kind = pk.choice("kind", {"rcp", "hcp"}) == "rcp" ? PackingKind::rcp : PackingKind::hcp;
-    if (p.kind == PackingKind::rcp) {
+    const std::string kind = pk.choice("kind", {"rcp", "hcp", "file"});
+    p.kind = kind == "rcp" ? PackingKind::rcp : kind == "hcp" ? PackingKind::hcp : PackingKind::file;
+    const bool given = p.kind == PackingKind::file;
+    if (given) {
+      read_file_packing(pk, doc.path(), p);
+    } else if (p.kind == PackingKind::rcp) {
       p.grains = static_cast<int>(pk.integer("grains", 20, 10'000'000));
       p.diameter_min_m = pk.number("diameter_min_m", io::closed(1e-6, 10, "m"));
       p.diameter_max_m = pk.number("diameter_max_m", io::closed(1e-6, 10, "m"));
@@ -42,6 +86,11 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
       for (const char* k : {"grains", "diameter_min_m", "diameter_max_m", "target_height_m", "seed"})
         if (pk.has(k)) throw pk.error(k, "no random-packing keys in an hcp packing", "a random-packing key");
     }
+    if (!given) {
+      pk.allow({"file", "bottom_wall_z_m", "top_wall_z_m"});
+      for (const char* k : {"file", "bottom_wall_z_m", "top_wall_z_m"})
+        if (pk.has(k)) throw pk.error(k, "no file-packing keys unless kind = \"file\"", "a file-packing key");
+    }
     pk.finish();
 
     io::TomlTable mt = root.table("material");
@@ -52,7 +101,10 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     mt.finish();
 
     io::TomlTable ef = root.table("effects");
-    const bool gravity = ef.boolean("gravity_during_settling");
+    // A given packing is not settled: gravity stays off (the key may be omitted).
+    const bool gravity = given ? ef.boolean_or("gravity_during_settling", false) : ef.boolean("gravity_during_settling");
+    if (given && gravity)
+      throw ef.error("gravity_during_settling", "false for a file packing (it is not settled here)", "true");
     const bool friction = ef.boolean("friction");
     const bool cohesion = ef.boolean("cohesion");
     s.probes.stress = ef.boolean("stress_probe");
@@ -73,7 +125,8 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
                      format_value(c.tensile_strength_pa));
     if (!cohesion && c.tensile_strength_pa > 0)
       throw ct.error("tensile_strength_pa", "0 (or effects.cohesion = true)", format_value(c.tensile_strength_pa));
-    c.settle_restitution = ct.number("settle_restitution", io::half_open(0, 1, "-"));
+    if (given) reject_settling_keys(ct, {"settle_restitution"});
+    else c.settle_restitution = ct.number("settle_restitution", io::half_open(0, 1, "-"));
     c.wave_restitution = ct.number("wave_restitution", io::half_open(0, 1, "-"));
     ct.finish();
 
@@ -81,6 +134,12 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     ProtocolSpec& q = s.protocol;
     q.overburden_pa = pr.number("overburden_pa", io::positive("Pa"));
     q.kick_speed_m_s = pr.number("kick_speed_m_s", io::positive("m/s"));
+    if (given) {
+      // Fixed walls, no settling: the wait (default 0), the kick and the record only.
+      reject_settling_keys(pr, {"gravity_m_s2", "settle_time_s", "relax_max_s", "piston_mass_kg", "settle_drag_per_s",
+                                "drag_mode_fraction", "pressure_ramp_transits", "piston_damping_fraction", "steady"});
+      q.wait_s = 0;
+    }
     q.gravity_m_s2 = gravity ? pr.number_or("gravity_m_s2", q.gravity_m_s2, io::positive("m/s^2")) : 0.0;
     if (!gravity) pr.allow({"gravity_m_s2"});
     q.settle_time_s = pr.number_or("settle_time_s", q.settle_time_s, io::non_negative("s"));
@@ -128,6 +187,17 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     throw doc.locate(e);
   }
   return s;
+}
+
+void read_protocol_lengths(io::TomlTable& ov, std::vector<ColumnScene>& scenes) {
+  for (auto& scene : scenes) {
+    ProtocolSpec& pr = scene.protocol;
+    pr.wait_s = ov.number_or("wait_s", pr.wait_s, io::non_negative("s"));
+    pr.record_s = ov.number_or("record_s", pr.record_s, io::positive("s"));
+    pr.relax_max_s = ov.number_or("relax_max_s", pr.relax_max_s, io::positive("s"));
+    pr.settle_time_s = ov.number_or("settle_time_s", pr.settle_time_s, io::non_negative("s"));
+  }
+  ov.finish();
 }
 
 }  // namespace regoseis::column
