@@ -31,6 +31,7 @@ add_subdirectory(dem_core)    # soft-sphere DEM: knows no files, fits or mission
 add_subdirectory(validation)  # named scenes with closed-form answers (collisions, chains)
 add_subdirectory(column)      # the seismic column experiment built on dem_core
 add_subdirectory(calibrate)   # sweeps of column runs -> laws (calibrate/laws is the result types)
+add_subdirectory(study)       # accuracy against cost: knob studies of column runs
 add_subdirectory(mission)     # applies laws to mission events; never sees the DEM
 add_subdirectory(cli)         # the one executable
 

@@ -20,5 +20,6 @@ void add_validation_commands(CLI::App& app);  // collide, chain, bench (cli/vali
 void add_column_commands(CLI::App& app);      // simulate (cli/column_commands.cpp)
 void add_calibrate_commands(CLI::App& app);   // calibrate (cli/calibrate_commands.cpp)
 void add_mission_commands(CLI::App& app);     // mission, table (cli/mission_commands.cpp)
+void add_study_commands(CLI::App& app);       // study accuracy (cli/study_commands.cpp)
 
 }  // namespace regoseis::cli

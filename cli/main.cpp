@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cli::add_column_commands(app);
   cli::add_calibrate_commands(app);
   cli::add_mission_commands(app);
+  cli::add_study_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

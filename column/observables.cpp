@@ -39,14 +39,26 @@ std::pair<double, double> interpolated_peak(const std::vector<double>& t, const 
   return {t[k] + x * dt, logs ? std::exp(peak) : peak};
 }
 
-Observables compute_observables(const WaveRecord& rec) {
+namespace {
+// The largest sample as the peak (its time is NaN at the record's edges, as for
+// the interpolated peak).
+std::pair<double, double> largest_sample(const std::vector<double>& t, const std::vector<double>& v) {
+  if (v.size() < 3) return {kNaN, kNaN};
+  const std::size_t k = static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
+  if (k == 0 || k + 1 >= v.size() || !(v[k] > 0)) return {kNaN, v[k]};
+  return {t[k], v[k]};
+}
+}  // namespace
+
+Observables compute_observables(const WaveRecord& rec, PeakLocation how) {
   Observables o;
   const std::size_t ns = rec.time_s.size();
   const int nslices = rec.slices;
   std::vector<double> series(ns);
   for (int s = 0; s < nslices; ++s) {
     for (std::size_t k = 0; k < ns; ++k) series[k] = rec.slice_energy_j[k * nslices + s];
-    const auto [t, e] = interpolated_peak(rec.time_s, series);
+    const auto [t, e] = how == PeakLocation::interpolated ? interpolated_peak(rec.time_s, series)
+                                                           : largest_sample(rec.time_s, series);
     o.slice_arrival_time_s.push_back(t);
     o.slice_peak_energy_j.push_back(e);
     o.slice_depth_m.push_back(rec.kick_height_m - rec.slice_centre_m[s]);

@@ -35,6 +35,10 @@ struct Observables {
 /// {time, value}; time is NaN when the maximum sits on the first or last sample.
 std::pair<double, double> interpolated_peak(const std::vector<double>& t, const std::vector<double>& v);
 
-Observables compute_observables(const WaveRecord& rec);
+/// How a slice's peak time is located: between samples (the default, above),
+/// or at the largest sample (what the accuracy study compares it with).
+enum class PeakLocation { interpolated, largest_sample };
+
+Observables compute_observables(const WaveRecord& rec, PeakLocation how = PeakLocation::interpolated);
 
 }  // namespace regoseis::column

@@ -100,6 +100,17 @@ void Simulation::resize_memory() {
 
 void Simulation::rebuild() { rebuild_at(st_.step); }
 
+void Simulation::set_skin(double skin_m) {
+  SimulationSettings s = s_;
+  s.neighbors.skin_m = skin_m;
+  s.validate();
+  s_ = s;
+  // No reference positions: step() rebuilds before it evaluates forces.
+  st_.neighbors.ref_x.clear();
+  st_.neighbors.ref_y.clear();
+  st_.neighbors.ref_z.clear();
+}
+
 void Simulation::rebuild_at(std::int64_t step) {
   check_grains(step);
   ParticleStore& p = st_.particles;

@@ -74,6 +74,10 @@ class Simulation {
   void add_velocity(const std::vector<std::int32_t>& grains, Vec3 dv);
   /// Forces an immediate neighbour rebuild (re-sort, wrap, history transfer).
   void rebuild();
+  /// Changes the Verlet skin. The list is rebuilt in the next step, after its
+  /// drift, as a displacement beyond the skin would have it; until then the
+  /// forces and probes are those of the current list.
+  void set_skin(double skin_m);
 
   const ParticleStore& particles() const { return st_.particles; }
   ParticleStore& particles_for_update() { return st_.particles; }  // caller keeps forces consistent

@@ -26,7 +26,7 @@ function(regoseis_test name)
   endif()
 endfunction()
 
-foreach(dir architecture io dem_core column calibrate mission)
+foreach(dir architecture io dem_core column calibrate study mission)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -2,6 +2,7 @@
 #   cli -> mission, calibrate, column, validation, io, dem_core, common
 #   mission -> calibrate/laws, io, common       (never the DEM)
 #   calibrate -> column, dem_core, io, common  (calibrate/laws: io, common only)
+#   study -> column, dem_core, io, common      (never calibrate or mission)
 #   column -> dem_core, io, common
 #   validation -> dem_core, common
 #   dem_core -> common                         (no files, fits or missions)
@@ -15,10 +16,11 @@ set(allowed_validation "common;dem_core;validation")
 set(allowed_column "common;io;dem_core;column")
 set(allowed_calibrate_laws "common;io;calibrate/laws")
 set(allowed_calibrate "common;io;dem_core;column;calibrate")
+set(allowed_study "common;io;dem_core;column;study")
 set(allowed_mission "common;io;calibrate/laws;mission")
 
 set(failures "")
-foreach(module common io dem_core validation column calibrate mission)
+foreach(module common io dem_core validation column calibrate study mission)
   file(GLOB_RECURSE files "${SOURCE_DIR}/${module}/*.hpp" "${SOURCE_DIR}/${module}/*.cpp")
   foreach(f ${files})
     file(RELATIVE_PATH rel "${SOURCE_DIR}" "${f}")
