@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/errors.hpp"
+
 namespace regoseis::column {
 
 namespace {
@@ -67,10 +69,32 @@ Observables compute_observables(const WaveRecord& rec, PeakLocation how) {
   o.arrival_time_s = o.slice_arrival_time_s[o.arrival_slice];
   o.travel_distance_m = rec.kick_height_m - rec.slice_centre_m[o.arrival_slice];
   o.arrived = std::isfinite(o.arrival_time_s) && o.arrival_time_s > 0;
-  o.wave_speed_m_s = o.arrived ? o.travel_distance_m / o.arrival_time_s : kNaN;
   if (!o.arrived)
     o.note = "the kinetic-energy peak did not reach the second slice from the bottom within the record (" +
              std::to_string(rec.time_s.empty() ? 0.0 : rec.time_s.back()) + " s)";
+  // The pulse moves down, so the measuring slice peaks after the slice above
+  // it, and not much later than the pulse's speed down to that slice allows
+  // (kMaxSlowdown: a weakening pulse slows, but not threefold within one
+  // slice). Otherwise the largest energy the slice saw came after the direct
+  // pulse (the reflection from the bottom wall, or energy the column
+  // released): that time is no arrival, and a wave speed from it is garbage.
+  constexpr double kMaxSlowdown = 3.0;
+  const int above = o.arrival_slice + 1;
+  if (o.arrived && above < nslices && std::isfinite(o.slice_arrival_time_s[above]) &&
+      o.slice_arrival_time_s[above] > 0) {
+    const double t_above = o.slice_arrival_time_s[above];
+    const double speed_above = (rec.kick_height_m - rec.slice_centre_m[above]) / t_above;
+    const double spacing = rec.slice_centre_m[above] - rec.slice_centre_m[o.arrival_slice];
+    const double late = t_above + kMaxSlowdown * spacing / speed_above;
+    if (!(o.arrival_time_s > t_above && o.arrival_time_s < late)) {
+      o.arrived = false;
+      o.note = "the measuring slice's kinetic-energy peak (" + format_value(o.arrival_time_s) +
+               " s) does not follow the slice above's (" + format_value(t_above) +
+               " s) at the pulse's speed: a later event outweighs the direct pulse there; no arrival time or "
+               "wave speed is given";
+    }
+  }
+  o.wave_speed_m_s = o.arrived ? o.travel_distance_m / o.arrival_time_s : kNaN;
 
   std::vector<double> szz;
   if (!rec.container_stress_pa.empty()) {

@@ -68,5 +68,44 @@ TEST(Observables, InterpolatedPeakLocatesAGaussianBetweenSamples) {
   }
 }
 
+// A record of Gaussian pulses moving down four 5 cm slices at 500 m/s from a
+// kick at 0.2 m, sampled every 5e-5 s for 10 ms; `late` adds a larger bump to
+// the measuring slice at 6 ms (as a reflection from the bottom wall can).
+WaveRecord synthetic_pulse_record(bool late) {
+  WaveRecord r;
+  r.slices = 4;
+  r.slice_centre_m = {0.025, 0.075, 0.125, 0.175};
+  r.kick_height_m = 0.2;
+  r.kick_energy_j = 1.0;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = k * 5e-5;
+    r.time_s.push_back(t);
+    for (int s = 0; s < 4; ++s) {
+      const double t_peak = (r.kick_height_m - r.slice_centre_m[s]) / 500.0;
+      double e = std::exp(-0.5 * std::pow((t - t_peak) / 1e-4, 2));
+      if (late && s == 1) e += 2.0 * std::exp(-0.5 * std::pow((t - 6e-3) / 3e-4, 2));
+      r.slice_energy_j.push_back(e);
+    }
+    r.dissipated_j.push_back(0);
+    r.budget_residual_j.push_back(0);
+  }
+  return r;
+}
+
+TEST(Observables, DirectPulseGivesTheWaveSpeed) {
+  const Observables o = compute_observables(synthetic_pulse_record(false));
+  ASSERT_TRUE(o.arrived) << o.note;
+  EXPECT_NEAR(o.wave_speed_m_s, 500.0, 0.5);
+}
+
+TEST(Observables, LaterLargerMaximumAtTheMeasuringSliceIsNoArrival) {
+  // The largest energy at the measuring slice comes at 6 ms, long after the
+  // pulse passed the slice above (0.15 ms): not an arrival, and no speed.
+  const Observables o = compute_observables(synthetic_pulse_record(true));
+  EXPECT_FALSE(o.arrived);
+  EXPECT_TRUE(std::isnan(o.wave_speed_m_s));
+  EXPECT_NE(o.note.find("later event"), std::string::npos) << o.note;
+}
+
 }  // namespace
 }  // namespace regoseis::column
