@@ -46,7 +46,9 @@ TEST(AccuracyStudy, EveryKnobHasOneReferenceAndOneDefaultRow) {
         << knob_name(k);
     for (const AccuracyRow& r : rows) {
       EXPECT_TRUE(r.arrived) << knob_name(k) << " " << r.value;
-      if (r.is_reference) EXPECT_EQ(r.deviation, 0.0);
+      if (r.is_reference) {
+        EXPECT_EQ(r.deviation, 0.0);
+      }
     }
   }
   // The scene's own settings are run even where the file does not list them:
@@ -84,9 +86,10 @@ TEST(AccuracyStudy, InterpolatedPeakBeatsTheLargestSampleOnACoarseClock) {
   for (std::size_t k = 0; k < interp.size(); ++k) {
     // The largest sample sits within half a sample of the located peak.
     EXPECT_LE(std::fabs(sample[k].arrival_time_s - interp[k].arrival_time_s), 0.5 * interp[k].value + 1e-12);
-    if (k + 1 == interp.size())  // the coarsest clock (1e-4 s, four samples to the arrival)
+    if (k + 1 == interp.size()) {  // the coarsest clock (1e-4 s, four samples to the arrival)
       EXPECT_LT(std::fabs(interp[k].arrival_time_s - fine.arrival_time_s),
                 std::fabs(sample[k].arrival_time_s - fine.arrival_time_s));
+    }
   }
 }
 
