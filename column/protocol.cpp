@@ -402,6 +402,15 @@ class Dissipation {
   ProtocolCursor& cur_;
 };
 
+/// E-folds of a quasi-static ramp (gravity's release, the piston along a
+/// pressure path) since its last update: one per pressure_ramp_transits column
+/// transits at the current state. Marks the update.
+double ramp_efolds(const Simulation& sim, const ProtocolSpec& pr, Dissipation& dissipation, ProtocolCursor& cur) {
+  const double elapsed = sim.time() - cur.last_update_s;
+  cur.last_update_s = sim.time();
+  return elapsed / (pr.pressure_ramp_transits * dissipation.modes().transit_s);
+}
+
 /// Steps 3 to 5 of the protocol, from a column loaded at p_start without
 /// gravity: the piston pressure goes to P quasi-statically (ln P moves by one
 /// e-fold per pressure_ramp_transits column transits, down or up), the column
@@ -424,10 +433,7 @@ void bring_to_pressure(Simulation& sim, const ColumnScene& scene, PhaseRunner& r
       runner.run(
           Phase::decompress, 1e9,
           [&](double) {
-            const double elapsed = sim.time() - cur.last_update_s;
-            cur.last_update_s = sim.time();
-            const double tau = pr.pressure_ramp_transits * dissipation.modes().transit_s;
-            cur.pressure_now_pa *= std::exp(direction * elapsed / tau);
+            cur.pressure_now_pa *= std::exp(direction * ramp_efolds(sim, pr, dissipation, cur));
             const bool there = direction < 0 ? cur.pressure_now_pa <= target : cur.pressure_now_pa >= target;
             if (there) cur.pressure_now_pa = target;
             dissipation.apply(cur.pressure_now_pa, false);
@@ -608,10 +614,7 @@ SettledColumn settle_column(const ColumnScene& scene, const ProgressCallback& pr
       runner.run(
           Phase::ramp, 1e9,
           [&](double) {
-            const double elapsed = sim.time() - cur.last_update_s;
-            cur.last_update_s = sim.time();
-            const double tau = pr.pressure_ramp_transits * dissipation.modes().transit_s;
-            cur.gravity_now_m_s2 *= std::exp(-elapsed / tau);
+            cur.gravity_now_m_s2 *= std::exp(-ramp_efolds(sim, pr, dissipation, cur));
             const bool gone = weight_per_area * cur.gravity_now_m_s2 < 1e-3 * pr.overburden_pa ||
                               cur.gravity_now_m_s2 < 1e-9 * g;
             if (gone) cur.gravity_now_m_s2 = 0;
