@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct CaseResult {
   // Observables (column/observables.hpp).
   bool arrived = false;             // the peak reached the measuring slice in the record
   bool jammed = false;              // the column was jammed at the kick
+  std::optional<bool> steady;       // it was at rest at the kick (column/protocol.hpp); unset in
+                                    // cases stored before it was recorded
   double wave_speed_m_s = 0;
   double arrival_time_s = 0;
   double travel_distance_m = 0;

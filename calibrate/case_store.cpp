@@ -20,6 +20,7 @@ void write_stored_case(io::H5Group& g, const StoredCase& s) {
   g.attribute("seed", static_cast<std::int64_t>(c.seed));
   g.attribute("arrived", static_cast<std::int64_t>(c.arrived));
   g.attribute("jammed", static_cast<std::int64_t>(c.jammed));
+  if (c.steady) g.attribute("steady", static_cast<std::int64_t>(*c.steady));
   g.attribute("wave_speed_m_s", c.wave_speed_m_s);
   g.attribute("arrival_time_s", c.arrival_time_s);
   g.attribute("travel_distance_m", c.travel_distance_m);
@@ -49,6 +50,7 @@ StoredCase read_stored_case(const io::H5InGroup& g) {
   c.seed = static_cast<std::uint64_t>(g.attribute_int("seed"));
   c.arrived = g.attribute_int("arrived") != 0;
   c.jammed = g.attribute_int("jammed") != 0;
+  if (g.has_attribute("steady")) c.steady = g.attribute_int("steady") != 0;
   c.wave_speed_m_s = g.attribute_double("wave_speed_m_s");
   c.arrival_time_s = g.attribute_double("arrival_time_s");
   c.travel_distance_m = g.attribute_double("travel_distance_m");

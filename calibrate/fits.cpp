@@ -376,12 +376,14 @@ FitReport fit_cases(const std::vector<CaseResult>& cases) {
     // Cases and kicks.
     std::map<std::string, std::vector<const CaseResult*>> by_kick;
     std::vector<double> densities;
+    int unsteady = 0;  // cases whose column was not at rest at the kick
     for (int i : idx) {
       const CaseResult& c = cases[static_cast<std::size_t>(i)];
       if (c.arrived) ++pf.arrived;
       else warnings.push_back("case " + std::to_string(i) + " (" + describe(c) +
                               ") did not arrive: left out of the speed fits");
       if (c.jammed) ++pf.jammed;
+      if (c.steady && !*c.steady) ++unsteady;
       if (positive(c.bulk_density_kg_m3)) densities.push_back(c.bulk_density_kg_m3);
       by_kick[c.kick_label].push_back(&c);
       const auto [it, inserted] = pf.kick_speed_m_s.emplace(c.kick_label, c.kick_speed_m_s);
@@ -392,6 +394,9 @@ FitReport fit_cases(const std::vector<CaseResult>& cases) {
     if (pf.jammed < pf.cases)
       warnings.push_back(std::to_string(pf.cases - pf.jammed) + " of " + std::to_string(pf.cases) + " cases of " +
                          name + " were not jammed at the kick (kept in the fits)");
+    if (unsteady > 0)
+      warnings.push_back(std::to_string(unsteady) + " of " + std::to_string(pf.cases) + " cases of " + name +
+                         " were not at rest at the kick (the steady-state criteria failed; kept in the fits)");
     pf.bulk_density_kg_m3 = mean_with_stderr(densities);
 
     // Per case attenuation (eq. 5).

@@ -242,6 +242,7 @@ json::Value report_json(const FitReport& fits, const laws::Calibration& calibrat
         row["seed"] = static_cast<long long>(c.seed);
         row["arrived"] = c.arrived;
         row["jammed"] = c.jammed;
+        if (c.steady) row["steady"] = *c.steady;
         row["wave_speed_m_s"] = c.wave_speed_m_s;
         row["pressure_rise_pa"] = c.pressure_rise_pa;
         row["dissipated_fraction"] = c.dissipated_fraction;
@@ -328,7 +329,8 @@ std::string report_text(const FitReport& fits, const laws::Calibration& calibrat
         out << "      " << pad(num(c.overburden_pa), 12)
             << pad(c.arrived ? num(c.wave_speed_m_s) : std::string("no arrival"), 12)
             << pad(num(c.pressure_rise_pa), 12) << pad(num(c.dissipated_fraction, "%.3f"), 12)
-            << pm(p.case_attenuation[r]) << (c.jammed ? "" : "  (not jammed)") << "\n";
+            << pm(p.case_attenuation[r]) << (c.jammed ? "" : "  (not jammed)")
+            << (c.steady && !*c.steady ? "  (not steady)" : "") << "\n";
       }
     }
   }

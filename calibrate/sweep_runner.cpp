@@ -24,6 +24,7 @@ CaseResult case_result(const Sweep& s, const Case& c, const column::SettledColum
   r.seed = c.seed;
   r.arrived = o.arrived;
   r.jammed = settled.report.jammed;
+  r.steady = settled.report.steady;
   r.wave_speed_m_s = o.wave_speed_m_s;
   r.arrival_time_s = o.arrival_time_s;
   r.travel_distance_m = o.travel_distance_m;

@@ -50,6 +50,7 @@ struct ProtocolCursor {
   double start_pressure_pa = 0;  // where the decompression started
   // Relaxation: consecutive steady checks and the check clock.
   int steady_checks = 0;
+  int rest_attempts = 0;         // relaxations run again after an unsteady wait
   double next_check_s = 0, check_interval_s = 0;
   // The dissipation's measured modes and when they were measured.
   bool modes_valid = false;

@@ -22,10 +22,13 @@ double interpolate(const std::vector<double>& t, const std::vector<double>& v, d
 }
 }  // namespace
 
-std::pair<double, double> interpolated_peak(const std::vector<double>& t, const std::vector<double>& v) {
-  if (v.size() < 3) return {kNaN, kNaN};
-  const std::size_t k = static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
-  if (k == 0 || k + 1 >= v.size() || !(v[k] > 0)) return {kNaN, v[k]};
+namespace {
+// The peak at sample k refined by a parabola (interpolated_peak's rule), or
+// the sample itself; its time is NaN at the record's edges.
+std::pair<double, double> peak_at(const std::vector<double>& t, const std::vector<double>& v, std::size_t k,
+                                  PeakLocation how) {
+  if (k == 0 || k + 1 >= v.size() || !(v[k] > 0)) return {kNaN, v.empty() ? kNaN : v[k]};
+  if (how == PeakLocation::largest_sample) return {t[k], v[k]};
   const double dt = t[k] - t[k - 1];
   // Parabola through (-1, a), (0, b), (1, c) in ln v: vertex at
   // x = (a - c) / (2 (a - 2b + c)), value b - (a - c) x / 4.
@@ -41,59 +44,95 @@ std::pair<double, double> interpolated_peak(const std::vector<double>& t, const 
   return {t[k] + x * dt, logs ? std::exp(peak) : peak};
 }
 
-namespace {
-// The largest sample as the peak (its time is NaN at the record's edges, as for
-// the interpolated peak).
-std::pair<double, double> largest_sample(const std::vector<double>& t, const std::vector<double>& v) {
-  if (v.size() < 3) return {kNaN, kNaN};
-  const std::size_t k = static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
-  if (k == 0 || k + 1 >= v.size() || !(v[k] > 0)) return {kNaN, v[k]};
-  return {t[k], v[k]};
+std::size_t largest(const std::vector<double>& v) {
+  return static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
+}
+
+// The largest local maximum of v (a positive sample at least as large as both
+// neighbours) whose peak, located as `how` says, lies strictly between times
+// `after` and `before`; v.size() if there is none.
+std::size_t largest_local_maximum(const std::vector<double>& t, const std::vector<double>& v, double after,
+                                  double before, PeakLocation how) {
+  std::size_t best = v.size();
+  for (std::size_t k = 1; k + 1 < v.size(); ++k) {
+    if (!(v[k] > 0 && v[k] >= v[k - 1] && v[k] >= v[k + 1])) continue;
+    const double at = peak_at(t, v, k, how).first;
+    if (at > after && at < before && (best == v.size() || v[k] > v[best])) best = k;
+  }
+  return best;
 }
 }  // namespace
+
+std::pair<double, double> interpolated_peak(const std::vector<double>& t, const std::vector<double>& v) {
+  if (v.size() < 3) return {kNaN, kNaN};
+  return peak_at(t, v, largest(v), PeakLocation::interpolated);
+}
 
 Observables compute_observables(const WaveRecord& rec, PeakLocation how) {
   Observables o;
   const std::size_t ns = rec.time_s.size();
   const int nslices = rec.slices;
-  std::vector<double> series(ns);
-  for (int s = 0; s < nslices; ++s) {
-    for (std::size_t k = 0; k < ns; ++k) series[k] = rec.slice_energy_j[k * nslices + s];
-    const auto [t, e] = how == PeakLocation::interpolated ? interpolated_peak(rec.time_s, series)
-                                                           : largest_sample(rec.time_s, series);
-    o.slice_arrival_time_s.push_back(t);
-    o.slice_peak_energy_j.push_back(e);
-    o.slice_depth_m.push_back(rec.kick_height_m - rec.slice_centre_m[s]);
+  // The pulse moves down, so each slice peaks after the slice above it (or
+  // hardly before), and not much later than the pulse's speed down to that
+  // slice allows (kMaxSlowdown: a weakening pulse slows, but not threefold
+  // within one slice). A slice's largest energy can come later than the direct pulse (the
+  // reflection from the bottom wall, or energy the column released); the
+  // direct pulse is then the largest local maximum inside that window. The
+  // pulse is followed down slice by slice from the highest slice that peaks
+  // inside the record; a slice with no maximum in its window ends the track,
+  // and it and the slices below get no peak time.
+  // Near the bottom wall the incident and the reflected pulse overlap and a
+  // pulse broader than a slice makes neighbouring slices peak almost together
+  // (seen: the measuring slice 0.045 ms before the slice above, the pulse's pace
+  // 0.29 ms per slice); kEarliest admits that, a peak earlier still would be
+  // ahead of the pulse.
+  constexpr double kMaxSlowdown = 3.0, kEarliest = 0.5;
+  const std::size_t nsl = static_cast<std::size_t>(std::max(nslices, 0));
+  o.slice_arrival_time_s.assign(nsl, kNaN);
+  o.slice_peak_energy_j.assign(nsl, kNaN);
+  for (int s = 0; s < nslices; ++s) o.slice_depth_m.push_back(rec.kick_height_m - rec.slice_centre_m[s]);
+  int later_events = 0;
+  bool tracking = false;
+  double t_prev = 0, speed_prev = 0, centre_prev = 0;
+  std::vector<double> v(ns);
+  for (int s = nslices - 1; s >= 0 && ns >= 3; --s) {
+    for (std::size_t k = 0; k < ns; ++k) v[k] = rec.slice_energy_j[k * nslices + s];
+    std::size_t k = largest(v);
+    if (tracking) {
+      const double pace = (centre_prev - rec.slice_centre_m[s]) / speed_prev;  // this slice's share of the time
+      const double early = t_prev - kEarliest * pace, late = t_prev + kMaxSlowdown * pace;
+      const double at = peak_at(rec.time_s, v, k, how).first;
+      if (!(at > early && at < late)) {
+        k = largest_local_maximum(rec.time_s, v, early, late, how);
+        if (k == v.size()) break;
+        ++later_events;
+      }
+    }
+    const auto [t, e] = peak_at(rec.time_s, v, k, how);
+    o.slice_peak_energy_j[static_cast<std::size_t>(s)] = e;
+    if (!(std::isfinite(t) && t > 0)) {
+      if (tracking) break;  // the track ran into the record's end
+      continue;             // above the track: the kicked slice, peaking at the kick
+    }
+    o.slice_arrival_time_s[static_cast<std::size_t>(s)] = t;
+    tracking = true;
+    t_prev = t;
+    centre_prev = rec.slice_centre_m[s];
+    speed_prev = (rec.kick_height_m - centre_prev) / t;
   }
   o.arrival_slice = std::min(1, nslices - 1);
-  o.arrival_time_s = o.slice_arrival_time_s[o.arrival_slice];
+  o.arrival_time_s = o.slice_arrival_time_s[static_cast<std::size_t>(o.arrival_slice)];
   o.travel_distance_m = rec.kick_height_m - rec.slice_centre_m[o.arrival_slice];
   o.arrived = std::isfinite(o.arrival_time_s) && o.arrival_time_s > 0;
   if (!o.arrived)
-    o.note = "the kinetic-energy peak did not reach the second slice from the bottom within the record (" +
-             std::to_string(rec.time_s.empty() ? 0.0 : rec.time_s.back()) + " s)";
-  // The pulse moves down, so the measuring slice peaks after the slice above
-  // it, and not much later than the pulse's speed down to that slice allows
-  // (kMaxSlowdown: a weakening pulse slows, but not threefold within one
-  // slice). Otherwise the largest energy the slice saw came after the direct
-  // pulse (the reflection from the bottom wall, or energy the column
-  // released): that time is no arrival, and a wave speed from it is garbage.
-  constexpr double kMaxSlowdown = 3.0;
-  const int above = o.arrival_slice + 1;
-  if (o.arrived && above < nslices && std::isfinite(o.slice_arrival_time_s[above]) &&
-      o.slice_arrival_time_s[above] > 0) {
-    const double t_above = o.slice_arrival_time_s[above];
-    const double speed_above = (rec.kick_height_m - rec.slice_centre_m[above]) / t_above;
-    const double spacing = rec.slice_centre_m[above] - rec.slice_centre_m[o.arrival_slice];
-    const double late = t_above + kMaxSlowdown * spacing / speed_above;
-    if (!(o.arrival_time_s > t_above && o.arrival_time_s < late)) {
-      o.arrived = false;
-      o.note = "the measuring slice's kinetic-energy peak (" + format_value(o.arrival_time_s) +
-               " s) does not follow the slice above's (" + format_value(t_above) +
-               " s) at the pulse's speed: a later event outweighs the direct pulse there; no arrival time or "
-               "wave speed is given";
-    }
-  }
+    o.note = "the kinetic-energy pulse was not followed to the second slice from the bottom within the record (" +
+             std::to_string(rec.time_s.empty() ? 0.0 : rec.time_s.back()) +
+             " s): a slice on the way has no maximum between half the pulse's pace before the slice above's and "
+             "three times it after; no arrival time or wave speed is given";
+  else if (later_events > 0)
+    o.note = std::to_string(later_events) +
+             " slice(s) saw a larger kinetic energy after the direct pulse (a reflection or energy the column "
+             "released); their peak is the direct pulse's maximum";
   o.wave_speed_m_s = o.arrived ? o.travel_distance_m / o.arrival_time_s : kNaN;
 
   std::vector<double> szz;

@@ -13,9 +13,13 @@ namespace regoseis::column {
 
 struct Observables {
   // Interpolated time of each slice's kinetic-energy peak after the kick [s],
-  // bottom slice first; NaN for a slice whose peak is at the record's edge.
+  // bottom slice first: the direct pulse's, followed down from the top (each
+  // slice's maximum after the slice above's, within three times the pulse's
+  // pace: a later, larger maximum is a reflection or released energy); NaN
+  // for the kicked slice (it peaks at the kick) and for slices below where the
+  // pulse was lost.
   std::vector<double> slice_arrival_time_s;
-  std::vector<double> slice_peak_energy_j;  // interpolated peak values [J]
+  std::vector<double> slice_peak_energy_j;  // the pulse's interpolated peak values [J]
   std::vector<double> slice_depth_m;        // depth of each slice centre below the kick [m]
   int arrival_slice = 1;                    // the second slice from the bottom
   double arrival_time_s = 0;                // at that slice [s]

@@ -446,36 +446,49 @@ void bring_to_pressure(Simulation& sim, const ColumnScene& scene, PhaseRunner& r
   }
 
   // Relax at P until steady and jammed (three checks in a row, one per transit
-  // time), or give up after relax_max_s and say so.
-  if (cur.phase == Phase::relax) {
-    if (!cur.entered) {
-      cur.entered = true;
-      cur.steady_checks = 0;
-      cur.check_interval_s = std::max(5e-4, dissipation.modes().transit_s);
-      cur.next_check_s = 0;
+  // time), or give up after relax_max_s and say so; then wait. A column that is
+  // not at rest after the wait (near its isostatic limit a random packing the
+  // drag held can creep once it is off) is relaxed and waited again, up to
+  // rest_attempts times: the kick must find the column at rest under the
+  // wave's own dissipation, not the relaxation's.
+  for (;;) {
+    if (cur.phase == Phase::relax) {
+      if (!cur.entered) {
+        cur.entered = true;
+        cur.steady_checks = 0;
+        cur.check_interval_s = std::max(5e-4, dissipation.modes().transit_s);
+        cur.next_check_s = 0;
+      }
+      runner.run(Phase::relax, pr.relax_max_s, [&](double t) {
+        if (t < cur.next_check_s) return false;
+        cur.next_check_s = t + cur.check_interval_s;
+        cur.steady_checks = report_packing(sim, scene).steady ? cur.steady_checks + 1 : 0;
+        return cur.steady_checks >= 3;
+      });
+      log.done(Phase::relax, Phase::wait);
     }
-    runner.run(Phase::relax, pr.relax_max_s, [&](double t) {
-      if (t < cur.next_check_s) return false;
-      cur.next_check_s = t + cur.check_interval_s;
-      cur.steady_checks = report_packing(sim, scene).steady ? cur.steady_checks + 1 : 0;
-      return cur.steady_checks >= 3;
-    });
-    log.done(Phase::relax, Phase::wait);
-  }
 
-  // Drag off, the wave's restitution, wait. The piston keeps its damping: it
-  // stands for the overburden above the column. (A random column near its
-  // isostatic limit may creep in the wait at the lowest pressures, the drag no
-  // longer holding it: the report before the kick says so.)
-  if (cur.phase == Phase::wait) {
-    if (!cur.entered) {
-      cur.entered = true;
-      sim.set_background_damping(0.0);
-      sim.set_contact_model(scene.contact_model(scene.contact.wave_restitution, false));
+    // Drag off, the wave's restitution, wait. The piston keeps its damping: it
+    // stands for the overburden above the column.
+    if (cur.phase == Phase::wait) {
+      if (!cur.entered) {
+        cur.entered = true;
+        sim.set_background_damping(0.0);
+        sim.set_contact_model(scene.contact_model(scene.contact.wave_restitution, false));
+      }
+      runner.run(Phase::wait, pr.wait_s, [](double) { return false; });
+      if (cur.rest_attempts < pr.rest_attempts && !report_packing(sim, scene).steady) {
+        // Back to the relaxation's restitution and drag, from the column as it stands.
+        ++cur.rest_attempts;
+        sim.set_contact_model(scene.contact_model(scene.contact.settle_restitution, false));
+        dissipation.apply(target, false);
+        log.done(Phase::wait, Phase::relax);
+        continue;
+      }
+      log.done(Phase::wait, Phase::record);
+      dissipation.modes();  // the piston's critical damping at the kick, for the record
     }
-    runner.run(Phase::wait, pr.wait_s, [](double) { return false; });
-    log.done(Phase::wait, Phase::record);
-    dissipation.modes();  // the piston's critical damping at the kick, for the record
+    break;
   }
 }
 
@@ -485,6 +498,10 @@ SettledColumn finish(const Simulation& sim, const ColumnScene& scene, const Prot
   out.settings = sim.settings();
   out.state = sim.state();
   out.report = report_packing(sim, scene);
+  if (cur.rest_attempts > 0 && !out.report.steady)
+    out.report.diagnosis += "; not at rest after " + std::to_string(cur.rest_attempts + 1) +
+                            " relaxations and waits (protocol.rest_attempts = " +
+                            std::to_string(scene.protocol.rest_attempts) + ")";
   out.settle_wall_time_s = cur.wall_before_s + seconds_since(start);
   out.settle_steps = sim.step_count();
   out.piston_mass_kg = cur.piston_mass_kg;

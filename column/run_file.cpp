@@ -42,7 +42,7 @@ std::string packing_key_text(const ColumnScene& s, const std::string& history) {
     << ' ' << q.relax_max_s << ' ' << q.wait_s << ' ' << q.steady_kinetic_fraction << ' ' << q.steady_piston_speed_m_s
     << ' ' << q.steady_wall_force_tolerance << ' ' << q.steady_min_coordination << ' ' << q.piston_mass_kg << ' '
     << q.settle_drag_per_s << ' ' << q.drag_mode_fraction << ' ' << q.piston_damping_fraction << ' '
-    << q.pressure_ramp_transits;
+    << q.pressure_ramp_transits << ' ' << q.rest_attempts;
   const NumericsSpec& n = s.numerics;
   t << "\nnumerics " << n.time_step_fraction << ' ' << n.quiet_time_step_fraction << ' ' << n.adaptive_quiet_steps
     << ' ' << n.skin_m << ' ' << s.probes.slice_thickness_m << '\n';

@@ -202,6 +202,8 @@ void ColumnScene::validate() const {
               pr.piston_damping_fraction <= 10,
           "protocol.piston_damping_fraction", "a fraction of critical damping in [0, 10] [-]",
           pr.piston_damping_fraction);
+  require(pr.rest_attempts >= 0 && pr.rest_attempts <= 20, "protocol.rest_attempts",
+          "a number of further relaxations in [0, 20] [-]", static_cast<double>(pr.rest_attempts));
 
   require(finite_positive(probes.slice_thickness_m), "probes.slice_thickness_m", "a thickness > 0 [m]",
           probes.slice_thickness_m);

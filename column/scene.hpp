@@ -86,6 +86,9 @@ struct ProtocolSpec {
   double settle_drag_per_s = 30.0;          // background drag F = -c m v under gravity [1/s]
   double drag_mode_fraction = 0.2;          // afterwards: c = this x the column's lowest mode frequency [-]
   double piston_damping_fraction = 0.05;    // of the piston's critical damping on the column [-]
+  // A column not at rest after the wait (the drag off, the wave's restitution)
+  // is relaxed and waited again, at most this many times [-]
+  int rest_attempts = 0;
 };
 
 struct ProbeSpec {

@@ -137,7 +137,8 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     if (given) {
       // Fixed walls, no settling: the wait (default 0), the kick and the record only.
       reject_settling_keys(pr, {"gravity_m_s2", "settle_time_s", "relax_max_s", "piston_mass_kg", "settle_drag_per_s",
-                                "drag_mode_fraction", "pressure_ramp_transits", "piston_damping_fraction", "steady"});
+                                "drag_mode_fraction", "pressure_ramp_transits", "piston_damping_fraction", "rest_attempts",
+                                "steady"});
       q.wait_s = 0;
     }
     q.gravity_m_s2 = gravity ? pr.number_or("gravity_m_s2", q.gravity_m_s2, io::positive("m/s^2")) : 0.0;
@@ -155,6 +156,7 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
         pr.number_or("pressure_ramp_transits", q.pressure_ramp_transits, io::closed(0.1, 1000, "-"));
     q.piston_damping_fraction =
         pr.number_or("piston_damping_fraction", q.piston_damping_fraction, io::closed(0, 10, "-"));
+    q.rest_attempts = static_cast<int>(pr.integer_or("rest_attempts", q.rest_attempts, 0, 20));
     if (auto st = pr.optional_table("steady")) {
       q.steady_kinetic_fraction = st->number_or("kinetic_fraction", q.steady_kinetic_fraction, io::positive("-"));
       q.steady_piston_speed_m_s = st->number_or("piston_speed_m_s", q.steady_piston_speed_m_s, io::positive("m/s"));

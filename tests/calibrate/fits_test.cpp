@@ -381,6 +381,24 @@ TEST(Fits, CasesThatDidNotArriveAreLeftOutOfTheSpeedFitsAndNamed) {
   EXPECT_EQ(p.attenuation_law.points, 45);
 }
 
+TEST(Fits, CasesNotAtRestAtTheKickAreKeptAndCounted) {
+  SweepModel m;
+  std::vector<CaseResult> cases = synthetic_sweep(m, 41);
+  const FitReport clean = fit_cases(cases);
+  for (auto& c : cases) c.steady = true;
+  cases[3].steady = false;
+  cases[7].steady = false;
+  cases[9].steady.reset();  // stored before steadiness was recorded: unknown, not counted
+  const FitReport r = fit_cases(cases);
+  int counted = 0;
+  for (const auto& w : r.warnings)
+    counted += w.find("2 of " + std::to_string(cases.size()) + " cases of rcp were not at rest") != std::string::npos;
+  EXPECT_EQ(counted, 1);
+  EXPECT_DOUBLE_EQ(only_packing(r).squared_speed[0].fit.coefficients[0],
+                   only_packing(clean).squared_speed[0].fit.coefficients[0])
+      << "kept in the fits";
+}
+
 // ---------------------------------------------------------------- laws
 
 TEST(Fits, CalibrationFromFitsCarriesTheLawsPerPacking) {

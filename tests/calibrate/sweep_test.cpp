@@ -105,6 +105,9 @@ TEST_F(TinySweep, RunsResumesWithoutRedoingAndRefitsToTheSameLaws) {
   const CaseStore store(out.string() + ".cases");
   const std::string victim = "hcp_s1_t0_p0_k1";
   ASSERT_TRUE(store.has(victim));
+  const StoredCase stored = store.get(victim);
+  ASSERT_TRUE(stored.result.steady.has_value()) << "a stored case records whether its column was at rest";
+  EXPECT_TRUE(*stored.result.steady) << "the small crystal comes to rest";
   // An interrupted sweep: one case never finished. Resume runs that one only.
   fs::remove(store.path_for(victim));
   const auto kept = fs::last_write_time(store.path_for("hcp_s1_t0_p1_k0"));

@@ -70,8 +70,10 @@ TEST(Observables, InterpolatedPeakLocatesAGaussianBetweenSamples) {
 
 // A record of Gaussian pulses moving down four 5 cm slices at 500 m/s from a
 // kick at 0.2 m, sampled every 5e-5 s for 10 ms; `late` adds a larger bump to
-// the measuring slice at 6 ms (as a reflection from the bottom wall can).
-WaveRecord synthetic_pulse_record(bool late) {
+// the measuring slice at 6 ms (as a reflection from the bottom wall can);
+// `gap` takes the direct pulse out of the slice above it, leaving only such a bump.
+// `shift_s` moves the measuring slice's pulse in time.
+WaveRecord synthetic_pulse_record(bool late, bool gap = false, double shift_s = 0) {
   WaveRecord r;
   r.slices = 4;
   r.slice_centre_m = {0.025, 0.075, 0.125, 0.175};
@@ -81,9 +83,9 @@ WaveRecord synthetic_pulse_record(bool late) {
     const double t = k * 5e-5;
     r.time_s.push_back(t);
     for (int s = 0; s < 4; ++s) {
-      const double t_peak = (r.kick_height_m - r.slice_centre_m[s]) / 500.0;
-      double e = std::exp(-0.5 * std::pow((t - t_peak) / 1e-4, 2));
-      if (late && s == 1) e += 2.0 * std::exp(-0.5 * std::pow((t - 6e-3) / 3e-4, 2));
+      const double t_peak = (r.kick_height_m - r.slice_centre_m[s]) / 500.0 + (s == 1 ? shift_s : 0.0);
+      double e = gap && s == 2 ? 0.0 : std::exp(-0.5 * std::pow((t - t_peak) / 1e-4, 2));
+      if ((late && s == 1) || (gap && s == 2)) e += 2.0 * std::exp(-0.5 * std::pow((t - 6e-3) / 3e-4, 2));
       r.slice_energy_j.push_back(e);
     }
     r.dissipated_j.push_back(0);
@@ -98,13 +100,41 @@ TEST(Observables, DirectPulseGivesTheWaveSpeed) {
   EXPECT_NEAR(o.wave_speed_m_s, 500.0, 0.5);
 }
 
-TEST(Observables, LaterLargerMaximumAtTheMeasuringSliceIsNoArrival) {
+TEST(Observables, LaterLargerMaximumAtTheMeasuringSliceDoesNotHideTheDirectPulse) {
   // The largest energy at the measuring slice comes at 6 ms, long after the
-  // pulse passed the slice above (0.15 ms): not an arrival, and no speed.
+  // pulse passed the slice above (0.15 ms): the arrival is the direct pulse's
+  // own maximum (0.25 ms), its energy the pulse's, and the note says so.
   const Observables o = compute_observables(synthetic_pulse_record(true));
+  ASSERT_TRUE(o.arrived) << o.note;
+  EXPECT_NEAR(o.wave_speed_m_s, 500.0, 0.5);
+  EXPECT_NEAR(o.slice_arrival_time_s[1], 2.5e-4, 1e-6);
+  EXPECT_NEAR(o.slice_peak_energy_j[1], 1.0, 1e-3) << "the pulse's peak, not the later bump's (3)";
+  EXPECT_NEAR(o.slice_arrival_time_s[0], 3.5e-4, 1e-6) << "the pulse followed on to the bottom slice";
+  EXPECT_NE(o.note.find("after the direct pulse"), std::string::npos) << o.note;
+}
+
+TEST(Observables, NeighbouringSlicesPeakingAlmostTogetherStillArrive) {
+  // The pulse's pace is 0.1 ms per slice. A measuring slice peaking 0.03 ms
+  // before the slice above (incident and reflected pulse overlapping near the
+  // bottom) is the pulse; 0.07 ms before, it is ahead of the pulse: lost.
+  const Observables near = compute_observables(synthetic_pulse_record(false, false, -1.3e-4));
+  ASSERT_TRUE(near.arrived) << near.note;
+  EXPECT_NEAR(near.arrival_time_s, 1.2e-4, 1e-6);
+  const Observables ahead = compute_observables(synthetic_pulse_record(false, false, -1.7e-4));
+  EXPECT_FALSE(ahead.arrived);
+}
+
+TEST(Observables, PulseLostAboveTheMeasuringSliceIsNoArrival) {
+  // The slice above the measuring one has no maximum within three times the
+  // pulse's pace after the slice above it (only a bump at 6 ms): the pulse is
+  // lost there, and neither slice below gets a peak time or a speed.
+  const Observables o = compute_observables(synthetic_pulse_record(false, true));
   EXPECT_FALSE(o.arrived);
   EXPECT_TRUE(std::isnan(o.wave_speed_m_s));
-  EXPECT_NE(o.note.find("later event"), std::string::npos) << o.note;
+  EXPECT_TRUE(std::isnan(o.slice_arrival_time_s[2]));
+  EXPECT_TRUE(std::isnan(o.slice_arrival_time_s[0]));
+  EXPECT_NEAR(o.slice_arrival_time_s[3], 5e-5, 1e-6);
+  EXPECT_NE(o.note.find("not followed"), std::string::npos) << o.note;
 }
 
 }  // namespace

@@ -103,6 +103,18 @@ TEST(SceneFile, OutOfPhysicalRangeRejected) {
   ASSERT_TRUE(kick.where().has_value());
 }
 
+TEST(SceneFile, RestAttemptsMustBeAWholeNumberInRange) {
+  // edited() works on hcp.toml, which leaves the key at its default (0).
+  const ConfigError many = error_of(edited("wait_s = 0.5 ", "rest_attempts = 50\nwait_s = 0.5 "));
+  EXPECT_EQ(many.key(), "protocol.rest_attempts");
+  ASSERT_TRUE(many.where().has_value());
+  const ConfigError frac = error_of(edited("wait_s = 0.5 ", "rest_attempts = 1.5\nwait_s = 0.5 "));
+  EXPECT_EQ(frac.key(), "protocol.rest_attempts");
+  EXPECT_EQ(read_scene(kSource + "/scenarios/column/rcp_small.toml").protocol.rest_attempts, 3)
+      << "the small random column relaxes again when it creeps in the wait";
+  EXPECT_EQ(read_scene(kSource + "/scenarios/column/hcp.toml").protocol.rest_attempts, 0);
+}
+
 TEST(SceneFile, BadFileStopsTheCommandWithExitTwoAndNoOutput) {
   const fs::path dir = fs::temp_directory_path() / ("regoseis_scene_" + std::to_string(::getpid()));
   fs::create_directories(dir);
