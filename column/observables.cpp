@@ -72,20 +72,18 @@ Observables compute_observables(const WaveRecord& rec, PeakLocation how) {
   Observables o;
   const std::size_t ns = rec.time_s.size();
   const int nslices = rec.slices;
-  // The pulse moves down, so each slice peaks after the slice above it (or
-  // hardly before), and not much later than the pulse's speed down to that
-  // slice allows (kMaxSlowdown: a weakening pulse slows, but not threefold
-  // within one slice). A slice's largest energy can come later than the direct pulse (the
-  // reflection from the bottom wall, or energy the column released); the
+  // The pulse moves down, so each slice peaks after the slice above it and
+  // not much later than the pulse's speed down to that slice allows
+  // (kMaxSlowdown: a weakening pulse slows, but not threefold within one
+  // slice), or hardly before it (kEarliest: near the bottom wall incident and
+  // reflected pulse overlap and neighbouring slices peak almost together; seen:
+  // the measuring slice 0.045 ms before the slice above at a pace of 0.26 ms
+  // per slice). A slice's largest energy can come later than the direct pulse
+  // (the reflection from the bottom wall, or energy the column released); the
   // direct pulse is then the largest local maximum inside that window. The
   // pulse is followed down slice by slice from the highest slice that peaks
   // inside the record; a slice with no maximum in its window ends the track,
   // and it and the slices below get no peak time.
-  // Near the bottom wall the incident and the reflected pulse overlap and a
-  // pulse broader than a slice makes neighbouring slices peak almost together
-  // (seen: the measuring slice 0.045 ms before the slice above, the pulse's pace
-  // 0.29 ms per slice); kEarliest admits that, a peak earlier still would be
-  // ahead of the pulse.
   constexpr double kMaxSlowdown = 3.0, kEarliest = 0.5;
   const std::size_t nsl = static_cast<std::size_t>(std::max(nslices, 0));
   o.slice_arrival_time_s.assign(nsl, kNaN);
@@ -97,18 +95,18 @@ Observables compute_observables(const WaveRecord& rec, PeakLocation how) {
   std::vector<double> v(ns);
   for (int s = nslices - 1; s >= 0 && ns >= 3; --s) {
     for (std::size_t k = 0; k < ns; ++k) v[k] = rec.slice_energy_j[k * nslices + s];
-    std::size_t k = largest(v);
+    std::pair<double, double> peak = peak_at(rec.time_s, v, largest(v), how);
     if (tracking) {
       const double pace = (centre_prev - rec.slice_centre_m[s]) / speed_prev;  // this slice's share of the time
       const double early = t_prev - kEarliest * pace, late = t_prev + kMaxSlowdown * pace;
-      const double at = peak_at(rec.time_s, v, k, how).first;
-      if (!(at > early && at < late)) {
-        k = largest_local_maximum(rec.time_s, v, early, late, how);
+      if (!(peak.first > early && peak.first < late)) {
+        const std::size_t k = largest_local_maximum(rec.time_s, v, early, late, how);
         if (k == v.size()) break;
+        peak = peak_at(rec.time_s, v, k, how);
         ++later_events;
       }
     }
-    const auto [t, e] = peak_at(rec.time_s, v, k, how);
+    const auto [t, e] = peak;
     o.slice_peak_energy_j[static_cast<std::size_t>(s)] = e;
     if (!(std::isfinite(t) && t > 0)) {
       if (tracking) break;  // the track ran into the record's end

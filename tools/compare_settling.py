@@ -61,17 +61,14 @@ def main():
         for s in seeds:
             r_, v_ = ref.get((packing, p, v, s), (math.nan, None)), var.get((packing, p, v, s), (math.nan, None))
             print(f"  {s:>6} {cell(r_):>14} {cell(v_):>14} {v_[0] - r_[0]:>+14.2f}")
-        r_speeds = [ref[(packing, p, v, s)][0] for s in seeds if (packing, p, v, s) in ref]
-        v_speeds = [var[(packing, p, v, s)][0] for s in seeds if (packing, p, v, s) in var]
-        r_speeds = [x for x in r_speeds if not math.isnan(x)]
-        v_speeds = [x for x in v_speeds if not math.isnan(x)]
+        r_speeds = [x for k, (x, _) in ref.items() if k[:3] == (packing, p, v) and not math.isnan(x)]
+        v_speeds = [x for k, (x, _) in var.items() if k[:3] == (packing, p, v) and not math.isnan(x)]
         if len(r_speeds) >= 2 and len(v_speeds) >= 1:
             # The two settings give different packings of the same seed, so the
             # comparison is of the means, against the scatter between seeds.
             sd = statistics.stdev(r_speeds)
             r_mean, v_mean = statistics.mean(r_speeds), statistics.mean(v_speeds)
-            pooled = statistics.stdev(r_speeds + v_speeds) if len(r_speeds + v_speeds) >= 2 else sd
-            err = pooled * math.sqrt(1 / len(r_speeds) + 1 / len(v_speeds))
+            err = statistics.stdev(r_speeds + v_speeds) * math.sqrt(1 / len(r_speeds) + 1 / len(v_speeds))
             print(f"  seed scatter ({ref_name}): mean {r_mean:.2f} m/s over {len(r_speeds)} seeds, standard deviation "
                   f"{sd:.2f} m/s ({100 * sd / r_mean:.1f} %)")
             print(f"  {var_name}: mean {v_mean:.2f} m/s over {len(v_speeds)} seeds; {var_name} - {ref_name}: "
