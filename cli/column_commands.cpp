@@ -235,6 +235,7 @@ void run_simulate(const SimulateOptions& o) {
     pk["height_m"] = r.height_m;
     pk["top_pressure_pa"] = r.top_pressure_pa;
     pk["bottom_pressure_pa"] = r.bottom_pressure_pa;
+    if (std::isfinite(r.unbalanced_force_ratio)) pk["unbalanced_force_ratio"] = r.unbalanced_force_ratio;
     pk["jammed"] = r.jammed;
     pk["steady"] = r.steady;
     pk["vertical_stress_profile_pa"] = json::Value(r.slice_vertical_stress_pa);
@@ -272,6 +273,9 @@ void run_simulate(const SimulateOptions& o) {
   s << "  coordination " << fmt(r.coordination, "%.2f") << " (load-bearing grains " << fmt(r.coordination_nonrattler, "%.2f")
     << ", rattlers " << fmt(100 * r.rattler_fraction, "%.1f") << "%), packing fraction " << fmt(r.packing_fraction, "%.3f")
     << ", height " << fmt(r.height_m, "%.3f") << " m\n";
+  if (std::isfinite(r.unbalanced_force_ratio))
+    s << "  unbalanced force " << fmt(r.unbalanced_force_ratio, "%.3g")
+      << " of the mean contact force (0 in static equilibrium)\n";
   s << "  wall pressures: top " << fmt(r.top_pressure_pa) << " Pa, bottom " << fmt(r.bottom_pressure_pa) << " Pa; "
     << (r.jammed ? "jammed" : "NOT JAMMED") << ", " << (r.steady ? "steady" : "NOT STEADY") << "\n";
   if (!r.diagnosis.empty()) s << "  warning: " << r.diagnosis << "\n";

@@ -269,7 +269,9 @@ PackingReport report_packing(const Simulation& sim, const ColumnScene& scene) {
   r.top_pressure_pa = ps.top_force_n / d.area();
   r.bottom_pressure_pa = ps.bottom_force_n / d.area();
   r.max_overlap_ratio = ps.max_overlap_ratio;
-  r.kinetic_energy_j = EnergyProbe::sample(sim).kinetic;
+  r.unbalanced_force_ratio = ps.unbalanced_force_ratio;
+  const EnergyBudget energy = EnergyProbe::sample(sim);
+  r.kinetic_energy_j = energy.kinetic + energy.rotational;  // a spinning grain is not at rest
   r.piston_speed_m_s = std::fabs(sim.top_wall().v);
   const SliceGrid grid = make_slices(d.bottom_z, sim.top_wall().z, scene.probes.slice_thickness_m);
   const auto stress = StressProbe::slices(sim, grid);

@@ -37,7 +37,8 @@ struct PackingReport {
   double top_pressure_pa = 0;          // force on the piston / area
   double bottom_pressure_pa = 0;       // force on the bottom wall / area
   double max_overlap_ratio = 0;        // largest xi / min(R_i, R_j)
-  double kinetic_energy_j = 0;
+  double unbalanced_force_ratio = 0;   // mean unbalanced / mean contact force (0: static equilibrium)
+  double kinetic_energy_j = 0;         // translation and spin
   double piston_speed_m_s = 0;
   std::vector<double> slice_centre_m;        // bottom first
   std::vector<double> slice_vertical_stress_pa;  // sigma_zz per slice

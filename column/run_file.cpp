@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "column/state_file.hpp"
@@ -81,6 +82,7 @@ void write_report(io::H5Group g, const PackingReport& r) {
   g.attribute("top_pressure_pa", r.top_pressure_pa);
   g.attribute("bottom_pressure_pa", r.bottom_pressure_pa);
   g.attribute("max_overlap_ratio", r.max_overlap_ratio);
+  g.attribute("unbalanced_force_ratio", r.unbalanced_force_ratio);
   g.attribute("kinetic_energy_j", r.kinetic_energy_j);
   g.attribute("piston_speed_m_s", r.piston_speed_m_s);
   g.attribute("steady", static_cast<std::int64_t>(r.steady));
@@ -100,6 +102,9 @@ PackingReport read_report(const io::H5InGroup& g) {
   r.top_pressure_pa = g.attribute_double("top_pressure_pa");
   r.bottom_pressure_pa = g.attribute_double("bottom_pressure_pa");
   r.max_overlap_ratio = g.attribute_double("max_overlap_ratio");
+  // Packings cached before the ratio was measured: unknown.
+  r.unbalanced_force_ratio = g.has_attribute("unbalanced_force_ratio") ? g.attribute_double("unbalanced_force_ratio")
+                                                                        : std::numeric_limits<double>::quiet_NaN();
   r.kinetic_energy_j = g.attribute_double("kinetic_energy_j");
   r.piston_speed_m_s = g.attribute_double("piston_speed_m_s");
   r.steady = g.attribute_int("steady") != 0;

@@ -422,9 +422,15 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
     }
     F += mass[i] * g;
     if (drag > 0) {
-      const Vec3 v{vx[i], vy[i], vz[i]};
+      // The drag acts on spin as well (T -= c I w): without it a grain rocking
+      // on its tangential springs keeps its energy through the relaxation (no
+      // normal dashpot sees that motion), and hands it back to the network once
+      // the drag is off.
+      const Vec3 v{vx[i], vy[i], vz[i]}, w{wx[i], wy[i], wz[i]};
+      const double inertia = ii[i] > 0 ? 1.0 / ii[i] : 0.0;
       F -= (drag * mass[i]) * v;
-      if constexpr (K::kLedger) led_b[i] -= drag * mass[i] * norm2(v) * dt;
+      T -= (drag * inertia) * w;
+      if constexpr (K::kLedger) led_b[i] -= drag * (mass[i] * norm2(v) + inertia * norm2(w)) * dt;
     }
     fx[i] = F.x;
     fy[i] = F.y;

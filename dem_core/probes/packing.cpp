@@ -1,6 +1,7 @@
 #include "dem_core/probes/packing.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 namespace regoseis::dem {
@@ -12,10 +13,21 @@ PackingState PackingProbe::sample(const Simulation& sim) {
   const ContactForces& f = sim.forces();
   const Domain& d = sim.domain();
   std::vector<int> contacts(p.size(), 0);
-  std::size_t pair_contacts = 0;
+  const Vec3 g = sim.settings().gravity;
+  std::vector<double> ux(p.size()), uy(p.size()), uz(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double m = p.inv_mass[i] > 0 ? 1.0 / p.inv_mass[i] : 0.0;
+    ux[i] = m * g.x, uy[i] = m * g.y, uz[i] = m * g.z;
+  }
+  std::size_t pair_contacts = 0, all_contacts = 0;
+  double contact_force_sum = 0;
   for (std::size_t i = 0; i + 1 < nl.offsets.size(); ++i)
     for (std::int32_t q = nl.offsets[i]; q < nl.offsets[i + 1]; ++q)
       if (f.overlap[q] > 0) {
+        const std::int32_t j = nl.partner[q];
+        ux[i] -= f.fx[q], uy[i] -= f.fy[q], uz[i] -= f.fz[q];
+        ux[j] += f.fx[q], uy[j] += f.fy[q], uz[j] += f.fz[q];
+        contact_force_sum += std::sqrt(f.fx[q] * f.fx[q] + f.fy[q] * f.fy[q] + f.fz[q] * f.fz[q]);
         ++pair_contacts;
         ++contacts[i];
         ++contacts[nl.partner[q]];
@@ -27,13 +39,22 @@ PackingState PackingProbe::sample(const Simulation& sim) {
     const WallForces& wf = f.walls[w];
     for (std::size_t c = 0; c < wf.overlap.size() && c < cand.size(); ++c)
       if (wf.overlap[c] > 0) {
+        const std::size_t i = cand[c];
+        ux[i] += wf.fx[c], uy[i] += wf.fy[c], uz[i] += wf.fz[c];
+        contact_force_sum += std::sqrt(wf.fx[c] * wf.fx[c] + wf.fy[c] * wf.fy[c] + wf.fz[c] * wf.fz[c]);
+        ++all_contacts;
         ++contacts[cand[c]];
         s.max_overlap_ratio = std::max(s.max_overlap_ratio, wf.overlap[c] / p.radius[cand[c]]);
         if (w == kBottom) s.bottom_force_n += wf.fz[c];
         else s.top_force_n -= wf.fz[c];
       }
   }
+  all_contacts += pair_contacts;
   const double n = static_cast<double>(p.size());
+  double unbalanced_sum = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) unbalanced_sum += std::sqrt(ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]);
+  if (contact_force_sum > 0)
+    s.unbalanced_force_ratio = (unbalanced_sum / n) / (contact_force_sum / static_cast<double>(all_contacts));
   s.coordination = 2.0 * static_cast<double>(pair_contacts) / n;
   std::size_t rattlers = 0, nonrattler_contacts = 0;
   for (int c : contacts) {

@@ -16,6 +16,10 @@ struct PackingState {
   double top_force_n = 0;           // force of the grains on the top wall, upward [N]
   double height_m = 0;              // top wall (or highest grain top) minus bottom [m]
   double max_overlap_ratio = 0;     // largest xi / min(R_i, R_j) [-]
+  // Mean unbalanced force over mean contact force (contacts, walls and gravity;
+  // not the relaxation's drag, which hides a creeping column): 0 in static
+  // equilibrium, the usual DEM test for it (PFC's mechanical ratio).
+  double unbalanced_force_ratio = 0;  // [-]
 };
 
 struct PackingProbe {

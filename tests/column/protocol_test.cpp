@@ -30,6 +30,29 @@ TEST(ColumnProtocol, SettlesToSetPressureJammedWithoutGradientAt1PaAnd10kPa) {
   }
 }
 
+// The steady check's kinetic energy counts spin: a grain spinning in place has
+// no translational energy but is not at rest (a rocking grain hands its energy
+// back to the network once the relaxation's drag is off).
+TEST(ColumnProtocol, SpinningGrainsAreNotAtRest) {
+  const double pressure = 1e4;
+  const SettledColumn& settled = testing::settled_small_column(pressure);
+  const ColumnScene scene = testing::small_column(pressure, 0.5);
+  dem::Simulation sim(settled.settings, settled.state);
+  ASSERT_TRUE(report_packing(sim, scene).steady) << report_packing(sim, scene).diagnosis;
+  // Spin energy of twice the steady limit, sum 1/2 I w^2 = 2 f P A H, on every grain.
+  const PackingReport before = report_packing(sim, scene);
+  const double limit = scene.protocol.steady_kinetic_fraction * pressure * sim.domain().area() * before.height_m;
+  dem::ParticleStore& p = sim.particles_for_update();
+  double inertia = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) inertia += 1.0 / p.inv_inertia[i];
+  const double w = std::sqrt(2 * 2 * limit / inertia);
+  for (std::size_t i = 0; i < p.size(); ++i) p.wz[i] = w;
+  const PackingReport after = report_packing(sim, scene);
+  EXPECT_NEAR(after.kinetic_energy_j, before.kinetic_energy_j + 2 * limit, 1e-6 * limit);
+  EXPECT_FALSE(after.steady);
+  EXPECT_NE(after.diagnosis.find("kinetic energy"), std::string::npos) << after.diagnosis;
+}
+
 TEST(ColumnProtocol, PulseMovesDownInOrderAndEnergyBudgetCloses) {
   const ColumnScene scene = testing::small_column(100.0, 0.5);
   const WaveRecord rec = run_wave(scene, testing::settled_small_column(100.0));

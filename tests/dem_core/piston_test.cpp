@@ -12,7 +12,7 @@ namespace regoseis::dem {
 namespace {
 
 struct PistonResult {
-  double top, bottom, stress_zz, asymmetry;
+  double top, bottom, stress_zz, asymmetry, unbalanced;
 };
 
 /// An HCP lattice of 4 x 4 x 6 touching 2.5 cm grains under a piston at P,
@@ -42,7 +42,7 @@ PistonResult press(double pressure) {
   sim.run(steps);
   const PackingState ps = PackingProbe::sample(sim);
   const StressTensor st = StressProbe::container(sim);
-  return {ps.top_force_n / area, ps.bottom_force_n / area, st.zz(), st.asymmetry()};
+  return {ps.top_force_n / area, ps.bottom_force_n / area, st.zz(), st.asymmetry(), ps.unbalanced_force_ratio};
 }
 
 TEST(Piston, PackingReachesSetPressureAt1PaAnd10kPa) {
@@ -59,6 +59,27 @@ TEST(StressProbe, StaticPackingHasVerticalStressPAndIsSymmetric) {
     EXPECT_NEAR(r.stress_zz / p, 1.0, 0.02) << p << " Pa";
     EXPECT_LT(r.asymmetry, 0.02) << p << " Pa";
   }
+}
+
+// Static equilibrium: every grain's contact forces cancel, so the mean
+// unbalanced force is a small fraction of the mean contact force (7e-8 at 1 Pa
+// and 3e-10 at 10 kPa after this relaxation; a creeping random column is at
+// 1e-3 and above).
+TEST(UnbalancedForce, StaticPackingUnderPressureIsInEquilibrium) {
+  for (double p : {1.0, 1e4}) EXPECT_LT(press(p).unbalanced, 1e-6) << p << " Pa";
+}
+
+// Two overlapping grains and nothing else: each feels its one contact force
+// unopposed, so the mean unbalanced force equals the mean contact force.
+TEST(UnbalancedForce, LonePairIsEntirelyUnbalanced) {
+  ParticleStore grains;
+  const double rho = basalt().density_kg_m3, r = testing::kRadius;
+  grains.add(0.1, 0.1, 0.1, r, rho);
+  grains.add(0.1, 0.1 + 2 * r - 1e-6, 0.1, r, rho);  // touching sideways, 1 um overlap
+  Simulation sim(testing::cell_settings(0.2, 0.2, testing::basalt_contacts(0.5), 1e-7), grains);
+  const PackingState ps = PackingProbe::sample(sim);
+  EXPECT_NEAR(ps.unbalanced_force_ratio, 1.0, 1e-12);
+  EXPECT_NEAR(ps.coordination, 1.0, 1e-12);
 }
 
 }  // namespace
