@@ -15,10 +15,7 @@ PackingState PackingProbe::sample(const Simulation& sim) {
   std::vector<int> contacts(p.size(), 0);
   const Vec3 g = sim.settings().gravity;
   std::vector<double> ux(p.size()), uy(p.size()), uz(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double m = p.inv_mass[i] > 0 ? 1.0 / p.inv_mass[i] : 0.0;
-    ux[i] = m * g.x, uy[i] = m * g.y, uz[i] = m * g.z;
-  }
+  for (std::size_t i = 0; i < p.size(); ++i) ux[i] = p.mass[i] * g.x, uy[i] = p.mass[i] * g.y, uz[i] = p.mass[i] * g.z;
   std::size_t pair_contacts = 0, all_contacts = 0;
   double contact_force_sum = 0;
   for (std::size_t i = 0; i + 1 < nl.offsets.size(); ++i)
@@ -30,9 +27,8 @@ PackingState PackingProbe::sample(const Simulation& sim) {
         contact_force_sum += std::sqrt(f.fx[q] * f.fx[q] + f.fy[q] * f.fy[q] + f.fz[q] * f.fz[q]);
         ++pair_contacts;
         ++contacts[i];
-        ++contacts[nl.partner[q]];
-        s.max_overlap_ratio =
-            std::max(s.max_overlap_ratio, f.overlap[q] / std::min(p.radius[i], p.radius[nl.partner[q]]));
+        ++contacts[j];
+        s.max_overlap_ratio = std::max(s.max_overlap_ratio, f.overlap[q] / std::min(p.radius[i], p.radius[j]));
       }
   for (int w = 0; w < 2; ++w) {
     const auto& cand = w == kBottom ? nl.bottom_candidates : nl.top_candidates;
@@ -43,8 +39,8 @@ PackingState PackingProbe::sample(const Simulation& sim) {
         ux[i] += wf.fx[c], uy[i] += wf.fy[c], uz[i] += wf.fz[c];
         contact_force_sum += std::sqrt(wf.fx[c] * wf.fx[c] + wf.fy[c] * wf.fy[c] + wf.fz[c] * wf.fz[c]);
         ++all_contacts;
-        ++contacts[cand[c]];
-        s.max_overlap_ratio = std::max(s.max_overlap_ratio, wf.overlap[c] / p.radius[cand[c]]);
+        ++contacts[i];
+        s.max_overlap_ratio = std::max(s.max_overlap_ratio, wf.overlap[c] / p.radius[i]);
         if (w == kBottom) s.bottom_force_n += wf.fz[c];
         else s.top_force_n -= wf.fz[c];
       }

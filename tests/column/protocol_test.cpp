@@ -38,9 +38,9 @@ TEST(ColumnProtocol, SpinningGrainsAreNotAtRest) {
   const SettledColumn& settled = testing::settled_small_column(pressure);
   const ColumnScene scene = testing::small_column(pressure, 0.5);
   dem::Simulation sim(settled.settings, settled.state);
-  ASSERT_TRUE(report_packing(sim, scene).steady) << report_packing(sim, scene).diagnosis;
-  // Spin energy of twice the steady limit, sum 1/2 I w^2 = 2 f P A H, on every grain.
   const PackingReport before = report_packing(sim, scene);
+  ASSERT_TRUE(before.steady) << before.diagnosis;
+  // Spin energy of twice the steady limit, sum 1/2 I w^2 = 2 f P A H, on every grain.
   const double limit = scene.protocol.steady_kinetic_fraction * pressure * sim.domain().area() * before.height_m;
   dem::ParticleStore& p = sim.particles_for_update();
   double inertia = 0;
