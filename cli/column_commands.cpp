@@ -236,6 +236,10 @@ void run_simulate(const SimulateOptions& o) {
     pk["top_pressure_pa"] = r.top_pressure_pa;
     pk["bottom_pressure_pa"] = r.bottom_pressure_pa;
     if (std::isfinite(r.unbalanced_force_ratio)) pk["unbalanced_force_ratio"] = r.unbalanced_force_ratio;
+    if (std::isfinite(r.sliding_contact_fraction)) {
+      pk["mean_friction_mobilisation"] = r.mean_friction_mobilisation;
+      pk["sliding_contact_fraction"] = r.sliding_contact_fraction;
+    }
     pk["jammed"] = r.jammed;
     pk["steady"] = r.steady;
     pk["vertical_stress_profile_pa"] = json::Value(r.slice_vertical_stress_pa);
@@ -276,6 +280,9 @@ void run_simulate(const SimulateOptions& o) {
   if (std::isfinite(r.unbalanced_force_ratio))
     s << "  unbalanced force " << fmt(r.unbalanced_force_ratio, "%.3g")
       << " of the mean contact force (0 in static equilibrium)\n";
+  if (std::isfinite(r.sliding_contact_fraction))
+    s << "  friction mobilised " << fmt(r.mean_friction_mobilisation, "%.3f") << " of mu on average, "
+      << fmt(100 * r.sliding_contact_fraction, "%.1f") << "% of contacts sliding\n";
   s << "  wall pressures: top " << fmt(r.top_pressure_pa) << " Pa, bottom " << fmt(r.bottom_pressure_pa) << " Pa; "
     << (r.jammed ? "jammed" : "NOT JAMMED") << ", " << (r.steady ? "steady" : "NOT STEADY") << "\n";
   if (!r.diagnosis.empty()) s << "  warning: " << r.diagnosis << "\n";

@@ -257,6 +257,13 @@ PistonChoice choose_piston(const ColumnScene& scene, const InitialColumn& column
   return c;
 }
 
+double relaxation_drag_per_s(const ProtocolSpec& pr, double lowest_mode_rad_s, double pressure_pa,
+                             double density_kg_m3, double mean_diameter_m) {
+  const double drag = pr.drag_mode_fraction * lowest_mode_rad_s;
+  if (pr.drag_rearrangement_fraction == 0) return drag;
+  return std::min(drag, pr.drag_rearrangement_fraction * std::sqrt(pressure_pa / density_kg_m3) / mean_diameter_m);
+}
+
 PackingReport report_packing(const Simulation& sim, const ColumnScene& scene) {
   PackingReport r;
   const PackingState ps = PackingProbe::sample(sim);
@@ -270,6 +277,8 @@ PackingReport report_packing(const Simulation& sim, const ColumnScene& scene) {
   r.bottom_pressure_pa = ps.bottom_force_n / d.area();
   r.max_overlap_ratio = ps.max_overlap_ratio;
   r.unbalanced_force_ratio = ps.unbalanced_force_ratio;
+  r.mean_friction_mobilisation = ps.mean_friction_mobilisation;
+  r.sliding_contact_fraction = ps.sliding_contact_fraction;
   const EnergyBudget energy = EnergyProbe::sample(sim);
   r.kinetic_energy_j = energy.kinetic + energy.rotational;  // a spinning grain is not at rest
   r.piston_speed_m_s = std::fabs(sim.top_wall().v);
@@ -285,13 +294,18 @@ PackingReport report_packing(const Simulation& sim, const ColumnScene& scene) {
   const bool piston_still = r.piston_speed_m_s < pr.steady_piston_speed_m_s;
   const bool walls_agree = std::fabs(r.top_pressure_pa - r.bottom_pressure_pa) < pr.steady_wall_force_tolerance * p;
   r.jammed = r.coordination > pr.steady_min_coordination;
-  r.steady = quiet && piston_still && walls_agree && r.jammed;
+  const bool balanced =
+      pr.steady_unbalanced_force_ratio == 0 || r.unbalanced_force_ratio < pr.steady_unbalanced_force_ratio;
+  r.steady = quiet && piston_still && walls_agree && r.jammed && balanced;
   std::ostringstream why;
   if (!quiet) why << "kinetic energy " << format_value(r.kinetic_energy_j) << " J above the steady limit; ";
   if (!piston_still) why << "piston moving at " << format_value(r.piston_speed_m_s) << " m/s; ";
   if (!walls_agree)
     why << "wall pressures differ (top " << format_value(r.top_pressure_pa) << " Pa, bottom "
         << format_value(r.bottom_pressure_pa) << " Pa); ";
+  if (!balanced)
+    why << "unbalanced force ratio " << format_value(r.unbalanced_force_ratio) << " (needs < "
+        << format_value(pr.steady_unbalanced_force_ratio) << "); ";
   if (!r.jammed)
     why << "not jammed: mean coordination " << format_value(r.coordination) << " (needs > "
         << format_value(pr.steady_min_coordination) << "); ";
@@ -375,25 +389,38 @@ class PhaseLog {
 class Dissipation {
  public:
   Dissipation(Simulation& sim, const ColumnScene& scene, ProtocolCursor& cur)
-      : sim_(sim), pr_(scene.protocol), cur_(cur) {
+      : sim_(sim), pr_(scene.protocol), cur_(cur), density_(scene.material.density_kg_m3) {
     if (!cur_.modes_valid) measure();
+    double r = 0;
+    for (double ri : sim.particles().radius) r += ri;
+    diameter_ = 2 * r / static_cast<double>(sim.particles().size());
   }
   const ColumnModes& modes() {
     if (sim_.step_count() - cur_.modes_step >= 200) measure();
     return cur_.modes;
   }
   /// Piston at `pressure`; its weight on or off; drag and damping from the modes.
-  void apply(double pressure, bool weight) {
+  void apply(double pressure, bool weight) { apply(pressure, weight, pr_.drag_mode_fraction * modes().lowest_rad_s); }
+  /// The same for the relaxation at P, with the drag also held below
+  /// sqrt(P / rho) / d, the rate at which P moves a grain by its own size (when
+  /// the scene asks). The elastic rates go as P^(1/6), this one as P^(1/2): at
+  /// 100 Pa the drag from the modes is ten times stronger, and a random column
+  /// that must compact a little to find a static packing creeps under it instead,
+  /// then collapses once the drag is off (docs/column.md, the low-pressure end).
+  void apply_relaxation(double pressure) {
+    apply(pressure, false, relaxation_drag_per_s(pr_, modes().lowest_rad_s, pressure, density_, diameter_));
+  }
+
+ private:
+  void apply(double pressure, bool weight, double drag) {
     const ColumnModes& m = modes();
-    sim_.set_background_damping(pr_.drag_mode_fraction * m.lowest_rad_s);
+    sim_.set_background_damping(drag);
     Piston pp = sim_.top_wall().piston;
     pp.pressure_pa = pressure;
     pp.damping_n_s_m = pr_.piston_damping_fraction * m.piston_critical_n_s_m;
     pp.feels_gravity = weight;
     sim_.set_piston(pp);
   }
-
- private:
   void measure() {
     cur_.modes = measured_modes(sim_, cur_.column_mass_kg, cur_.piston_mass_kg);
     cur_.modes_step = sim_.step_count();
@@ -402,6 +429,7 @@ class Dissipation {
   Simulation& sim_;
   const ProtocolSpec& pr_;
   ProtocolCursor& cur_;
+  double density_ = 0, diameter_ = 0;  // grain density [kg/m^3], mean diameter [m]
 };
 
 /// E-folds of a quasi-static ramp (gravity's release, the piston along a
@@ -443,7 +471,7 @@ void bring_to_pressure(Simulation& sim, const ColumnScene& scene, PhaseRunner& r
           },
           10);
     }
-    dissipation.apply(target, false);
+    dissipation.apply_relaxation(target);
     log.done(Phase::decompress, Phase::relax);
   }
 
@@ -483,7 +511,7 @@ void bring_to_pressure(Simulation& sim, const ColumnScene& scene, PhaseRunner& r
         // Back to the relaxation's restitution and drag, from the column as it stands.
         ++cur.rest_attempts;
         sim.set_contact_model(scene.contact_model(scene.contact.settle_restitution, false));
-        dissipation.apply(target, false);
+        dissipation.apply_relaxation(target);
         log.done(Phase::wait, Phase::relax);
         continue;
       }

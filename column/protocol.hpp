@@ -38,6 +38,8 @@ struct PackingReport {
   double bottom_pressure_pa = 0;       // force on the bottom wall / area
   double max_overlap_ratio = 0;        // largest xi / min(R_i, R_j)
   double unbalanced_force_ratio = 0;   // mean unbalanced / mean contact force (0: static equilibrium)
+  double mean_friction_mobilisation = 0;  // mean |f_t| / (mu f_n) over grain contacts
+  double sliding_contact_fraction = 0;    // grain contacts at the Coulomb limit
   double kinetic_energy_j = 0;         // translation and spin
   double piston_speed_m_s = 0;
   std::vector<double> slice_centre_m;        // bottom first
@@ -119,6 +121,12 @@ Checkpoint record_checkpoint(const SettledColumn& settled);
 
 /// A report on the network of a simulation now.
 PackingReport report_packing(const dem::Simulation& sim, const ColumnScene& scene);
+
+/// The drag rate of the relaxation at P [1/s]: drag_mode_fraction x the
+/// column's lowest mode, held below drag_rearrangement_fraction x
+/// sqrt(P / rho) / d when that is on (protocol step 4, docs/column.md).
+double relaxation_drag_per_s(const ProtocolSpec& pr, double lowest_mode_rad_s, double pressure_pa,
+                             double density_kg_m3, double mean_diameter_m);
 
 /// The piston's mass and damping for a scene: a mass of one layer of grains
 /// (or the scene's), and about critical damping of the piston on the column's

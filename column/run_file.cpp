@@ -44,6 +44,9 @@ std::string packing_key_text(const ColumnScene& s, const std::string& history) {
     << ' ' << q.steady_wall_force_tolerance << ' ' << q.steady_min_coordination << ' ' << q.piston_mass_kg << ' '
     << q.settle_drag_per_s << ' ' << q.drag_mode_fraction << ' ' << q.piston_damping_fraction << ' '
     << q.pressure_ramp_transits << ' ' << q.rest_attempts;
+  // Added later, each written only when on: a scene with both off keeps its old key.
+  if (q.steady_unbalanced_force_ratio > 0) t << " unbalanced " << q.steady_unbalanced_force_ratio;
+  if (q.drag_rearrangement_fraction > 0) t << " rearrangement_drag " << q.drag_rearrangement_fraction;
   const NumericsSpec& n = s.numerics;
   t << "\nnumerics " << n.time_step_fraction << ' ' << n.quiet_time_step_fraction << ' ' << n.adaptive_quiet_steps
     << ' ' << n.skin_m << ' ' << s.probes.slice_thickness_m << '\n';
@@ -83,6 +86,8 @@ void write_report(io::H5Group g, const PackingReport& r) {
   g.attribute("bottom_pressure_pa", r.bottom_pressure_pa);
   g.attribute("max_overlap_ratio", r.max_overlap_ratio);
   g.attribute("unbalanced_force_ratio", r.unbalanced_force_ratio);
+  g.attribute("mean_friction_mobilisation", r.mean_friction_mobilisation);
+  g.attribute("sliding_contact_fraction", r.sliding_contact_fraction);
   g.attribute("kinetic_energy_j", r.kinetic_energy_j);
   g.attribute("piston_speed_m_s", r.piston_speed_m_s);
   g.attribute("steady", static_cast<std::int64_t>(r.steady));
@@ -102,9 +107,13 @@ PackingReport read_report(const io::H5InGroup& g) {
   r.top_pressure_pa = g.attribute_double("top_pressure_pa");
   r.bottom_pressure_pa = g.attribute_double("bottom_pressure_pa");
   r.max_overlap_ratio = g.attribute_double("max_overlap_ratio");
-  // Packings cached before the ratio was measured: unknown.
-  r.unbalanced_force_ratio = g.has_attribute("unbalanced_force_ratio") ? g.attribute_double("unbalanced_force_ratio")
-                                                                        : std::numeric_limits<double>::quiet_NaN();
+  // Packings cached before these were measured: unknown.
+  auto later = [&g](const char* name) {
+    return g.has_attribute(name) ? g.attribute_double(name) : std::numeric_limits<double>::quiet_NaN();
+  };
+  r.unbalanced_force_ratio = later("unbalanced_force_ratio");
+  r.mean_friction_mobilisation = later("mean_friction_mobilisation");
+  r.sliding_contact_fraction = later("sliding_contact_fraction");
   r.kinetic_energy_j = g.attribute_double("kinetic_energy_j");
   r.piston_speed_m_s = g.attribute_double("piston_speed_m_s");
   r.steady = g.attribute_int("steady") != 0;

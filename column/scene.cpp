@@ -188,20 +188,22 @@ void ColumnScene::validate() const {
   require(std::isfinite(pr.steady_min_coordination) && pr.steady_min_coordination >= 0 &&
               pr.steady_min_coordination < 12,
           "protocol.steady_min_coordination", "a coordination number in [0, 12) [-]", pr.steady_min_coordination);
+  // Closed ranges, finite.
+  auto within = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  require(within(pr.steady_unbalanced_force_ratio, 0, 1), "protocol.steady_unbalanced_force_ratio",
+          "a ratio in [0, 1] (0: unchecked) [-]", pr.steady_unbalanced_force_ratio);
+  require(within(pr.drag_rearrangement_fraction, 0, 100), "protocol.drag_rearrangement_fraction",
+          "a fraction in [0, 100] (0: off) [-]", pr.drag_rearrangement_fraction);
   require(std::isfinite(pr.piston_mass_kg) && pr.piston_mass_kg >= 0, "protocol.piston_mass_kg",
           "a mass >= 0 [kg] (0: one layer of grains)", pr.piston_mass_kg);
-  require(std::isfinite(pr.settle_drag_per_s) && pr.settle_drag_per_s >= 0 && pr.settle_drag_per_s <= 1e4,
-          "protocol.settle_drag_per_s", "a drag rate in [0, 1e4] [1/s]", pr.settle_drag_per_s);
-  require(std::isfinite(pr.drag_mode_fraction) && pr.drag_mode_fraction >= 0 && pr.drag_mode_fraction <= 100,
-          "protocol.drag_mode_fraction", "a fraction in [0, 100] [-]", pr.drag_mode_fraction);
-  require(std::isfinite(pr.pressure_ramp_transits) && pr.pressure_ramp_transits >= 0.1 &&
-              pr.pressure_ramp_transits <= 1000,
-          "protocol.pressure_ramp_transits", "a number of column transits in [0.1, 1000] [-]",
-          pr.pressure_ramp_transits);
-  require(std::isfinite(pr.piston_damping_fraction) && pr.piston_damping_fraction >= 0 &&
-              pr.piston_damping_fraction <= 10,
-          "protocol.piston_damping_fraction", "a fraction of critical damping in [0, 10] [-]",
-          pr.piston_damping_fraction);
+  require(within(pr.settle_drag_per_s, 0, 1e4), "protocol.settle_drag_per_s", "a drag rate in [0, 1e4] [1/s]",
+          pr.settle_drag_per_s);
+  require(within(pr.drag_mode_fraction, 0, 100), "protocol.drag_mode_fraction", "a fraction in [0, 100] [-]",
+          pr.drag_mode_fraction);
+  require(within(pr.pressure_ramp_transits, 0.1, 1000), "protocol.pressure_ramp_transits",
+          "a number of column transits in [0.1, 1000] [-]", pr.pressure_ramp_transits);
+  require(within(pr.piston_damping_fraction, 0, 10), "protocol.piston_damping_fraction",
+          "a fraction of critical damping in [0, 10] [-]", pr.piston_damping_fraction);
   require(pr.rest_attempts >= 0 && pr.rest_attempts <= 20, "protocol.rest_attempts",
           "a number of further relaxations in [0, 20] [-]", static_cast<double>(pr.rest_attempts));
 

@@ -81,10 +81,17 @@ struct ProtocolSpec {
   double steady_piston_speed_m_s = 1e-5;    // [m/s]
   double steady_wall_force_tolerance = 0.02;  // |F_top - F_bottom| / (P A) [-]
   double steady_min_coordination = 3.0;     // [-]
+  // Static equilibrium: mean unbalanced force over mean contact force below
+  // this (PackingState::unbalanced_force_ratio); 0 leaves it unchecked [-]
+  double steady_unbalanced_force_ratio = 1e-4;
   double piston_mass_kg = 0;                // 0: one layer of grains' mass
   // Dissipation while relaxing (off for the wait):
   double settle_drag_per_s = 30.0;          // background drag F = -c m v under gravity [1/s]
   double drag_mode_fraction = 0.2;          // afterwards: c = this x the column's lowest mode frequency [-]
+  // Relaxation at P only: the drag is at most this x the rate at which the
+  // pressure rearranges grains, sqrt(P / rho) / d (a column that must collapse
+  // a little to find a static packing does so instead of creeping); 0: off [-]
+  double drag_rearrangement_fraction = 0;
   double piston_damping_fraction = 0.05;    // of the piston's critical damping on the column [-]
   // A column not at rest after the wait (the drag off, the wave's restitution)
   // is relaxed and waited again, at most this many times [-]

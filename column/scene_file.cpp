@@ -137,8 +137,8 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     if (given) {
       // Fixed walls, no settling: the wait (default 0), the kick and the record only.
       reject_settling_keys(pr, {"gravity_m_s2", "settle_time_s", "relax_max_s", "piston_mass_kg", "settle_drag_per_s",
-                                "drag_mode_fraction", "pressure_ramp_transits", "piston_damping_fraction", "rest_attempts",
-                                "steady"});
+                                "drag_mode_fraction", "drag_rearrangement_fraction", "pressure_ramp_transits",
+                                "piston_damping_fraction", "rest_attempts", "steady"});
       q.wait_s = 0;
     }
     q.gravity_m_s2 = gravity ? pr.number_or("gravity_m_s2", q.gravity_m_s2, io::positive("m/s^2")) : 0.0;
@@ -152,6 +152,8 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     q.piston_mass_kg = pr.number_or("piston_mass_kg", q.piston_mass_kg, io::non_negative("kg"));
     q.settle_drag_per_s = pr.number_or("settle_drag_per_s", q.settle_drag_per_s, io::closed(0, 1e4, "1/s"));
     q.drag_mode_fraction = pr.number_or("drag_mode_fraction", q.drag_mode_fraction, io::closed(0, 100, "-"));
+    q.drag_rearrangement_fraction =
+        pr.number_or("drag_rearrangement_fraction", q.drag_rearrangement_fraction, io::closed(0, 100, "-"));
     q.pressure_ramp_transits =
         pr.number_or("pressure_ramp_transits", q.pressure_ramp_transits, io::closed(0.1, 1000, "-"));
     q.piston_damping_fraction =
@@ -163,6 +165,8 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
       q.steady_wall_force_tolerance =
           st->number_or("wall_force_tolerance", q.steady_wall_force_tolerance, io::open(0, 1, "-"));
       q.steady_min_coordination = st->number_or("min_coordination", q.steady_min_coordination, io::closed(0, 12, "-"));
+      q.steady_unbalanced_force_ratio =
+          st->number_or("unbalanced_force_ratio", q.steady_unbalanced_force_ratio, io::closed(0, 1, "-"));
       st->finish();
     }
     pr.finish();

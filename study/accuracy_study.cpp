@@ -117,6 +117,7 @@ column::ColumnScene with_knob(const column::ColumnScene& scene, Knob k, double v
       q.steady_kinetic_fraction *= value;
       q.steady_piston_speed_m_s *= value;
       q.steady_wall_force_tolerance *= value;
+      q.steady_unbalanced_force_ratio *= value;
       break;
     }
   }

@@ -17,7 +17,10 @@ PackingState PackingProbe::sample(const Simulation& sim) {
   std::vector<double> ux(p.size()), uy(p.size()), uz(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) ux[i] = p.mass[i] * g.x, uy[i] = p.mass[i] * g.y, uz[i] = p.mass[i] * g.z;
   std::size_t pair_contacts = 0, all_contacts = 0;
-  double contact_force_sum = 0;
+  double contact_force_sum = 0, mobilisation_sum = 0;
+  std::size_t sliding = 0;
+  const ContactModel& model = sim.settings().contact;
+  const double mu = model.frictional() ? model.material.friction_coefficient : 0.0;
   for (std::size_t i = 0; i + 1 < nl.offsets.size(); ++i)
     for (std::int32_t q = nl.offsets[i]; q < nl.offsets[i + 1]; ++q)
       if (f.overlap[q] > 0) {
@@ -25,6 +28,17 @@ PackingState PackingProbe::sample(const Simulation& sim) {
         ux[i] -= f.fx[q], uy[i] -= f.fy[q], uz[i] -= f.fz[q];
         ux[j] += f.fx[q], uy[j] += f.fy[q], uz[j] += f.fz[q];
         contact_force_sum += std::sqrt(f.fx[q] * f.fx[q] + f.fy[q] * f.fy[q] + f.fz[q] * f.fz[q]);
+        if (mu > 0) {
+          // The torque on i is -a_i n x f_t with f_t in the tangent plane, so
+          // |f_t| = |t_i| / a_i (a_i = R_i - xi/2), and f_n follows from |f|.
+          const double a_i = p.radius[i] - 0.5 * f.overlap[q];
+          const double ft = std::sqrt(f.tix[q] * f.tix[q] + f.tiy[q] * f.tiy[q] + f.tiz[q] * f.tiz[q]) / a_i;
+          const double f2 = f.fx[q] * f.fx[q] + f.fy[q] * f.fy[q] + f.fz[q] * f.fz[q];
+          const double fn = std::sqrt(std::max(0.0, f2 - ft * ft));
+          const double m = fn > 0 ? ft / (mu * fn) : 0.0;
+          mobilisation_sum += m;
+          if (m >= 0.999) ++sliding;
+        }
         ++pair_contacts;
         ++contacts[i];
         ++contacts[j];
@@ -52,6 +66,10 @@ PackingState PackingProbe::sample(const Simulation& sim) {
   if (contact_force_sum > 0)
     s.unbalanced_force_ratio = (unbalanced_sum / n) / (contact_force_sum / static_cast<double>(all_contacts));
   s.coordination = 2.0 * static_cast<double>(pair_contacts) / n;
+  if (pair_contacts > 0) {
+    s.mean_friction_mobilisation = mobilisation_sum / static_cast<double>(pair_contacts);
+    s.sliding_contact_fraction = static_cast<double>(sliding) / static_cast<double>(pair_contacts);
+  }
   std::size_t rattlers = 0, nonrattler_contacts = 0;
   for (int c : contacts) {
     if (c < 2) ++rattlers;

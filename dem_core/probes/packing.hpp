@@ -20,6 +20,12 @@ struct PackingState {
   // not the relaxation's drag, which hides a creeping column): 0 in static
   // equilibrium, the usual DEM test for it (PFC's mechanical ratio).
   double unbalanced_force_ratio = 0;  // [-]
+  // Friction mobilised: |f_t| / (mu f_n) over grain-grain contacts (0 for a
+  // frictionless model; with cohesion f_n is the net normal force). A contact
+  // at 1 slides; a packing whose contacts sit at the limit has lost their
+  // tangential constraint and can creep.
+  double mean_friction_mobilisation = 0;  // [-]
+  double sliding_contact_fraction = 0;    // contacts with |f_t| >= 0.999 mu f_n [-]
 };
 
 struct PackingProbe {

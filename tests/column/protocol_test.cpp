@@ -53,6 +53,50 @@ TEST(ColumnProtocol, SpinningGrainsAreNotAtRest) {
   EXPECT_NE(after.diagnosis.find("kinetic energy"), std::string::npos) << after.diagnosis;
 }
 
+// The steady check asks for static equilibrium, not only quiet: a column whose
+// grains feel a net force (here a body force its contacts do not carry) is not
+// at rest however little it moves yet (a random column creeping under the
+// relaxation's drag collapses once the drag is off).
+TEST(ColumnProtocol, UnbalancedColumnIsNotAtRest) {
+  const double pressure = 1e4;
+  const SettledColumn& settled = testing::settled_small_column(pressure);
+  ColumnScene scene = testing::small_column(pressure, 0.5);
+  const double limit = scene.protocol.steady_unbalanced_force_ratio;
+  ASSERT_GT(limit, 0.0);
+  dem::Simulation sim(settled.settings, settled.state);
+  const PackingReport before = report_packing(sim, scene);
+  ASSERT_TRUE(before.steady) << before.diagnosis;
+  ASSERT_LT(before.unbalanced_force_ratio, 1e-3 * limit);
+  // Each grain's net force becomes m g: the ratio grows linearly with g.
+  sim.set_gravity({0, 0, -1.0});
+  const double per_unit_g = report_packing(sim, scene).unbalanced_force_ratio;
+  sim.set_gravity({0, 0, -3 * limit / per_unit_g});
+  const PackingReport after = report_packing(sim, scene);
+  EXPECT_NEAR(after.unbalanced_force_ratio / (3 * limit), 1.0, 1e-3);
+  EXPECT_NEAR(after.kinetic_energy_j, before.kinetic_energy_j, 1e-12 * (1 + before.kinetic_energy_j));
+  EXPECT_FALSE(after.steady);
+  EXPECT_NE(after.diagnosis.find("unbalanced force ratio"), std::string::npos) << after.diagnosis;
+  scene.protocol.steady_unbalanced_force_ratio = 0;  // unchecked: quiet is enough
+  EXPECT_TRUE(report_packing(sim, scene).steady);
+}
+
+// The relaxation's drag is the modes' unless the scene caps it at the
+// pressure's rearrangement rate sqrt(P / rho) / d: 7.07 /s for 2.5 cm basalt
+// at 100 Pa, below the 88 /s of a small random column's modes there, while at
+// 100 kPa the cap (224 /s) lies above them and the modes' drag stands.
+TEST(RelaxationDrag, CappedAtThePressuresRearrangementRate) {
+  ProtocolSpec pr;
+  pr.drag_mode_fraction = 0.2;
+  const double mode = 440, rho = 3200, d = 0.025;
+  EXPECT_DOUBLE_EQ(relaxation_drag_per_s(pr, mode, 100, rho, d), 88.0) << "no cap by default";
+  pr.drag_rearrangement_fraction = 1.0;
+  EXPECT_NEAR(relaxation_drag_per_s(pr, mode, 100, rho, d), std::sqrt(100 / rho) / d, 1e-12);
+  EXPECT_NEAR(relaxation_drag_per_s(pr, mode, 100, rho, d), 7.0711, 1e-4);
+  pr.drag_rearrangement_fraction = 2.0;
+  EXPECT_NEAR(relaxation_drag_per_s(pr, mode, 1, rho, d), 2 * std::sqrt(1 / rho) / d, 1e-12) << "as sqrt(P)";
+  EXPECT_DOUBLE_EQ(relaxation_drag_per_s(pr, mode, 1e5, rho, d), 88.0) << "the cap above the modes' drag";
+}
+
 TEST(ColumnProtocol, PulseMovesDownInOrderAndEnergyBudgetCloses) {
   const ColumnScene scene = testing::small_column(100.0, 0.5);
   const WaveRecord rec = run_wave(scene, testing::settled_small_column(100.0));

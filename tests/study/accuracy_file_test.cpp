@@ -86,6 +86,7 @@ TEST(AccuracyKnobs, EachKnobSetsOnlyItsOwnField) {
   EXPECT_DOUBLE_EQ(tight.protocol.steady_kinetic_fraction, 0.1 * hcp.protocol.steady_kinetic_fraction);
   EXPECT_DOUBLE_EQ(tight.protocol.steady_piston_speed_m_s, 0.1 * hcp.protocol.steady_piston_speed_m_s);
   EXPECT_DOUBLE_EQ(tight.protocol.steady_wall_force_tolerance, 0.1 * hcp.protocol.steady_wall_force_tolerance);
+  EXPECT_DOUBLE_EQ(tight.protocol.steady_unbalanced_force_ratio, 0.1 * hcp.protocol.steady_unbalanced_force_ratio);
   EXPECT_EQ(tight.packing.sites_x, hcp.packing.sites_x);
   EXPECT_EQ(default_value(hcp, Knob::settle_tolerance), 1.0);
 }
