@@ -281,8 +281,8 @@ void run_simulate(const SimulateOptions& o) {
     s << "  unbalanced force " << fmt(r.unbalanced_force_ratio, "%.3g")
       << " of the mean contact force (0 in static equilibrium)\n";
   if (std::isfinite(r.sliding_contact_fraction))
-    s << "  friction mobilised " << fmt(r.mean_friction_mobilisation, "%.3f") << " of mu on average, "
-      << fmt(100 * r.sliding_contact_fraction, "%.1f") << "% of contacts sliding\n";
+    s << "  friction mobilised: mean |f_t| / (mu f_n) " << fmt(r.mean_friction_mobilisation, "%.3f") << ", "
+      << fmt(100 * r.sliding_contact_fraction, "%.1f") << "% of contacts at the Coulomb limit\n";
   s << "  wall pressures: top " << fmt(r.top_pressure_pa) << " Pa, bottom " << fmt(r.bottom_pressure_pa) << " Pa; "
     << (r.jammed ? "jammed" : "NOT JAMMED") << ", " << (r.steady ? "steady" : "NOT STEADY") << "\n";
   if (!r.diagnosis.empty()) s << "  warning: " << r.diagnosis << "\n";
