@@ -27,13 +27,13 @@ PackingState PackingProbe::sample(const Simulation& sim) {
         const std::int32_t j = nl.partner[q];
         ux[i] -= f.fx[q], uy[i] -= f.fy[q], uz[i] -= f.fz[q];
         ux[j] += f.fx[q], uy[j] += f.fy[q], uz[j] += f.fz[q];
-        contact_force_sum += std::sqrt(f.fx[q] * f.fx[q] + f.fy[q] * f.fy[q] + f.fz[q] * f.fz[q]);
+        const double f2 = f.fx[q] * f.fx[q] + f.fy[q] * f.fy[q] + f.fz[q] * f.fz[q];
+        contact_force_sum += std::sqrt(f2);
         if (mu > 0) {
           // The torque on i is -a_i n x f_t with f_t in the tangent plane, so
           // |f_t| = |t_i| / a_i (a_i = R_i - xi/2), and f_n follows from |f|.
           const double a_i = p.radius[i] - 0.5 * f.overlap[q];
           const double ft = std::sqrt(f.tix[q] * f.tix[q] + f.tiy[q] * f.tiy[q] + f.tiz[q] * f.tiz[q]) / a_i;
-          const double f2 = f.fx[q] * f.fx[q] + f.fy[q] * f.fy[q] + f.fz[q] * f.fz[q];
           const double fn = std::sqrt(std::max(0.0, f2 - ft * ft));
           const double m = fn > 0 ? ft / (mu * fn) : 0.0;
           mobilisation_sum += m;
