@@ -227,6 +227,23 @@ void run_simulate(const SimulateOptions& o) {
     d["wall_time_s"] = wall;
     d["wave_wall_time_s"] = rec.wall_time_s;
     d["settle_wall_time_s"] = from_cache ? 0.0 : settled->settle_wall_time_s;
+    // The settling's phase log, as the text summary prints it (a cached
+    // packing's log is the run that settled it).
+    d["settle_steps"] = static_cast<long>(settled->settle_steps);
+    json::Value phases = json::Value::array();
+    for (const auto& ph : settled->phases) {
+      json::Value e = json::Value::object();
+      e["phase"] = column::phase_name(ph.phase);
+      e["simulated_s"] = ph.simulated_s;
+      e["steps"] = static_cast<long>(ph.steps);
+      e["wall_s"] = ph.wall_s;
+      e["kinetic_energy_j"] = ph.kinetic_energy_j;
+      e["coordination"] = ph.coordination;
+      e["top_pressure_pa"] = ph.top_pressure_pa;
+      e["bottom_pressure_pa"] = ph.bottom_pressure_pa;
+      phases.push_back(std::move(e));
+    }
+    d["settle_phases"] = phases;
     json::Value pk = json::Value::object();
     pk["from_cache"] = from_cache;
     pk["key"] = prov.packing_key;

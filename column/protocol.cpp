@@ -257,11 +257,21 @@ PistonChoice choose_piston(const ColumnScene& scene, const InitialColumn& column
   return c;
 }
 
+double rearrangement_rate_per_s(double pressure_pa, double density_kg_m3, double mean_diameter_m) {
+  return std::sqrt(pressure_pa / density_kg_m3) / mean_diameter_m;
+}
+
 double relaxation_drag_per_s(const ProtocolSpec& pr, double lowest_mode_rad_s, double pressure_pa,
                              double density_kg_m3, double mean_diameter_m) {
   const double drag = pr.drag_mode_fraction * lowest_mode_rad_s;
   if (pr.drag_rearrangement_fraction == 0) return drag;
-  return std::min(drag, pr.drag_rearrangement_fraction * std::sqrt(pressure_pa / density_kg_m3) / mean_diameter_m);
+  return std::min(drag, pr.drag_rearrangement_fraction *
+                            rearrangement_rate_per_s(pressure_pa, density_kg_m3, mean_diameter_m));
+}
+
+double relaxation_limit_s(const ProtocolSpec& pr, double pressure_pa, double density_kg_m3, double mean_diameter_m) {
+  return std::max(pr.relax_max_s, pr.relax_max_rearrangement_times /
+                                      rearrangement_rate_per_s(pressure_pa, density_kg_m3, mean_diameter_m));
 }
 
 PackingReport report_packing(const Simulation& sim, const ColumnScene& scene) {
@@ -383,17 +393,25 @@ class PhaseLog {
   Clock::time_point w_;
 };
 
+/// The mean diameter of the grains as they are [m].
+double mean_grain_diameter(const ParticleStore& p) {
+  double r = 0;
+  for (double ri : p.radius) r += ri;
+  return 2 * r / static_cast<double>(p.size());
+}
+
 /// The column's dissipation while it relaxes, sized from its measured modes
 /// (refreshed every 200 steps: they change slowly): a drag of drag_mode_fraction
 /// of the lowest mode, and piston_damping_fraction of the piston's critical damping.
 class Dissipation {
  public:
   Dissipation(Simulation& sim, const ColumnScene& scene, ProtocolCursor& cur)
-      : sim_(sim), pr_(scene.protocol), cur_(cur), density_(scene.material.density_kg_m3) {
+      : sim_(sim),
+        pr_(scene.protocol),
+        cur_(cur),
+        density_(scene.material.density_kg_m3),
+        diameter_(mean_grain_diameter(sim.particles())) {
     if (!cur_.modes_valid) measure();
-    double r = 0;
-    for (double ri : sim.particles().radius) r += ri;
-    diameter_ = 2 * r / static_cast<double>(sim.particles().size());
   }
   const ColumnModes& modes() {
     if (sim_.step_count() - cur_.modes_step >= 200) measure();
@@ -476,7 +494,7 @@ void bring_to_pressure(Simulation& sim, const ColumnScene& scene, PhaseRunner& r
   }
 
   // Relax at P until steady and jammed (three checks in a row, one per transit
-  // time), or give up after relax_max_s and say so; then wait. A column that is
+  // time), or give up after relaxation_limit_s and say so; then wait. A column that is
   // not at rest after the wait (near its isostatic limit a random packing the
   // drag held can creep once it is off) is relaxed and waited again, up to
   // rest_attempts times: the kick must find the column at rest under the
@@ -489,7 +507,9 @@ void bring_to_pressure(Simulation& sim, const ColumnScene& scene, PhaseRunner& r
         cur.check_interval_s = std::max(5e-4, dissipation.modes().transit_s);
         cur.next_check_s = 0;
       }
-      runner.run(Phase::relax, pr.relax_max_s, [&](double t) {
+      const double limit =
+          relaxation_limit_s(pr, target, scene.material.density_kg_m3, mean_grain_diameter(sim.particles()));
+      runner.run(Phase::relax, limit, [&](double t) {
         if (t < cur.next_check_s) return false;
         cur.next_check_s = t + cur.check_interval_s;
         cur.steady_checks = report_packing(sim, scene).steady ? cur.steady_checks + 1 : 0;

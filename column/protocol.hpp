@@ -122,11 +122,21 @@ Checkpoint record_checkpoint(const SettledColumn& settled);
 /// A report on the network of a simulation now.
 PackingReport report_packing(const dem::Simulation& sim, const ColumnScene& scene);
 
+/// The rate at which a pressure P rearranges grains of density rho and mean
+/// diameter d, sqrt(P / rho) / d [1/s]: the inverse of the time P takes to move
+/// a grain by its own size from rest (P d^2 / (rho d^3) = d / t^2).
+double rearrangement_rate_per_s(double pressure_pa, double density_kg_m3, double mean_diameter_m);
+
 /// The drag rate of the relaxation at P [1/s]: drag_mode_fraction x the
-/// column's lowest mode, held below drag_rearrangement_fraction x
-/// sqrt(P / rho) / d when that is on (protocol step 4, docs/column.md).
+/// column's lowest mode, held below drag_rearrangement_fraction x the
+/// rearrangement rate when that is on (protocol step 4, docs/column.md).
 double relaxation_drag_per_s(const ProtocolSpec& pr, double lowest_mode_rad_s, double pressure_pa,
                              double density_kg_m3, double mean_diameter_m);
+
+/// How long the relaxation at P may last [s]: relax_max_s, or
+/// relax_max_rearrangement_times rearrangement times where that is longer
+/// (protocol step 4, docs/column.md).
+double relaxation_limit_s(const ProtocolSpec& pr, double pressure_pa, double density_kg_m3, double mean_diameter_m);
 
 /// The piston's mass and damping for a scene: a mass of one layer of grains
 /// (or the scene's), and about critical damping of the piston on the column's

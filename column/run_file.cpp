@@ -44,9 +44,10 @@ std::string packing_key_text(const ColumnScene& s, const std::string& history) {
     << ' ' << q.steady_wall_force_tolerance << ' ' << q.steady_min_coordination << ' ' << q.piston_mass_kg << ' '
     << q.settle_drag_per_s << ' ' << q.drag_mode_fraction << ' ' << q.piston_damping_fraction << ' '
     << q.pressure_ramp_transits << ' ' << q.rest_attempts;
-  // Added later, each written only when on: a scene with both off keeps its old key.
+  // Added later, each written only when on: a scene with them off keeps its old key.
   if (q.steady_unbalanced_force_ratio > 0) t << " unbalanced " << q.steady_unbalanced_force_ratio;
   if (q.drag_rearrangement_fraction > 0) t << " rearrangement_drag " << q.drag_rearrangement_fraction;
+  if (q.relax_max_rearrangement_times > 0) t << " relax_rearrangements " << q.relax_max_rearrangement_times;
   const NumericsSpec& n = s.numerics;
   t << "\nnumerics " << n.time_step_fraction << ' ' << n.quiet_time_step_fraction << ' ' << n.adaptive_quiet_steps
     << ' ' << n.skin_m << ' ' << s.probes.slice_thickness_m << '\n';

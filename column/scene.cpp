@@ -194,6 +194,8 @@ void ColumnScene::validate() const {
           "a ratio in [0, 1] (0: unchecked) [-]", pr.steady_unbalanced_force_ratio);
   require(within(pr.drag_rearrangement_fraction, 0, 100), "protocol.drag_rearrangement_fraction",
           "a fraction in [0, 100] (0: off) [-]", pr.drag_rearrangement_fraction);
+  require(within(pr.relax_max_rearrangement_times, 0, 1000), "protocol.relax_max_rearrangement_times",
+          "a number of rearrangement times in [0, 1000] (0: off) [-]", pr.relax_max_rearrangement_times);
   require(std::isfinite(pr.piston_mass_kg) && pr.piston_mass_kg >= 0, "protocol.piston_mass_kg",
           "a mass >= 0 [kg] (0: one layer of grains)", pr.piston_mass_kg);
   require(within(pr.settle_drag_per_s, 0, 1e4), "protocol.settle_drag_per_s", "a drag rate in [0, 1e4] [1/s]",

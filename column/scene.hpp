@@ -68,6 +68,11 @@ struct ProtocolSpec {
   // sweep's pressure path, in column transit times at the current pressure [-]
   double pressure_ramp_transits = 20;
   double relax_max_s = 2.0;           // give up (report unjammed) after this [s]
+  // The relaxation may go on to this many of the pressure's rearrangement
+  // times d / sqrt(P / rho) where that is longer than relax_max_s: a random
+  // column's collapse to a static packing takes about as many at every P
+  // (1.4 s each at 1 Pa, 0.14 s at 100 Pa); 0: off [-]
+  double relax_max_rearrangement_times = 0;
   double wait_s = 0.5;                // after settling is finished, before the kick [s]
   double kick_speed_m_s = 0.5;        // downward speed given to the top grains [m/s]
   double kick_depth_radii = 1.5;      // grains within this many own radii of the piston

@@ -138,6 +138,7 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
       // Fixed walls, no settling: the wait (default 0), the kick and the record only.
       reject_settling_keys(pr, {"gravity_m_s2", "settle_time_s", "relax_max_s", "piston_mass_kg", "settle_drag_per_s",
                                 "drag_mode_fraction", "drag_rearrangement_fraction", "pressure_ramp_transits",
+                                "relax_max_rearrangement_times",
                                 "piston_damping_fraction", "rest_attempts", "steady"});
       q.wait_s = 0;
     }
@@ -145,6 +146,8 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     if (!gravity) pr.allow({"gravity_m_s2"});
     q.settle_time_s = pr.number_or("settle_time_s", q.settle_time_s, io::non_negative("s"));
     q.relax_max_s = pr.number_or("relax_max_s", q.relax_max_s, io::positive("s"));
+    q.relax_max_rearrangement_times = pr.number_or("relax_max_rearrangement_times", q.relax_max_rearrangement_times,
+                                                   io::closed(0, 1000, "rearrangement times"));
     q.wait_s = pr.number_or("wait_s", q.wait_s, io::non_negative("s"));
     q.kick_depth_radii = pr.number_or("kick_depth_radii", q.kick_depth_radii, io::closed(1, 20, "grain radii"));
     q.record_s = pr.number_or("record_s", q.record_s, io::positive("s"));
@@ -201,6 +204,8 @@ void read_protocol_lengths(io::TomlTable& ov, std::vector<ColumnScene>& scenes) 
     pr.wait_s = ov.number_or("wait_s", pr.wait_s, io::non_negative("s"));
     pr.record_s = ov.number_or("record_s", pr.record_s, io::positive("s"));
     pr.relax_max_s = ov.number_or("relax_max_s", pr.relax_max_s, io::positive("s"));
+    pr.relax_max_rearrangement_times = ov.number_or("relax_max_rearrangement_times", pr.relax_max_rearrangement_times,
+                                                    io::closed(0, 1000, "rearrangement times"));
     pr.settle_time_s = ov.number_or("settle_time_s", pr.settle_time_s, io::non_negative("s"));
   }
   ov.finish();

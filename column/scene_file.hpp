@@ -16,7 +16,8 @@ ColumnScene parse_scene(const io::TomlDocument& doc);
 
 /// The protocol's lengths that a file running many scenes (a sweep, a study)
 /// may set for all of them, from its [protocol] table: wait_s, record_s,
-/// relax_max_s, settle_time_s. Rejects any other key of the table.
+/// relax_max_s, relax_max_rearrangement_times, settle_time_s. Rejects any other
+/// key of the table.
 void read_protocol_lengths(io::TomlTable& table, std::vector<ColumnScene>& scenes);
 
 }  // namespace regoseis::column

@@ -120,9 +120,10 @@ std::string text_of(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-/// The observables of a JSON summary without its wall times and file names.
+/// The observables of a JSON summary without its wall times (the run's and
+/// each settling phase's) and file names.
 std::string observables(const std::string& json) {
-  std::string s = std::regex_replace(json, std::regex("\"[a-z_]*wall_time_s\": ?[-0-9.eE+]+,?"), "");
+  std::string s = std::regex_replace(json, std::regex("\"[a-z_]*wall(_time)?_s\": ?[-0-9.eE+]+,?"), "");
   s = std::regex_replace(s, std::regex("\"(date|output|from_cache|key)\": ?(\"[^\"]*\"|true|false),?"), "");
   return s;
 }
@@ -148,6 +149,11 @@ TEST(Checkpoint, SigintMakesSimulateExit75WithACheckpointAndResumeFinishesTheSam
   EXPECT_FALSE(fs::exists(dir / "run.h5")) << "no half-finished result";
   ASSERT_EQ(WEXITSTATUS(std::system((run + " --resume > " + (dir / "run.json").string() + " 2>/dev/null").c_str())), 0);
   EXPECT_EQ(observables(text_of(dir / "run.json")), observables(text_of(dir / "ref.json")));
+  // The phase log comes through the checkpoint whole: the same phases, steps
+  // and states at their ends as the uninterrupted run.
+  const std::string ref = text_of(dir / "ref.json");
+  EXPECT_NE(ref.find("\"settle_phases\""), std::string::npos) << ref;
+  EXPECT_NE(ref.find("\"phase\": \"wait\""), std::string::npos) << ref;
   EXPECT_FALSE(fs::exists(dir / "run.checkpoint.h5")) << "a finished run removes its checkpoint";
   fs::remove_all(dir);
 }

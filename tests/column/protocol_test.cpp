@@ -97,6 +97,48 @@ TEST(RelaxationDrag, CappedAtThePressuresRearrangementRate) {
   EXPECT_DOUBLE_EQ(relaxation_drag_per_s(pr, mode, 1e5, rho, d), 88.0) << "the cap above the modes' drag";
 }
 
+// The relaxation's limit: relax_max_s, or K rearrangement times d sqrt(rho / P)
+// where longer. For 2.5 cm basalt (1.414 s at 1 Pa) K = 14 leaves 100 Pa at the
+// scene's 2 s (14 x 0.1414 s = 1.98 s) and gives 19.8 s at 1 Pa, growing as
+// P^(-1/2) below.
+TEST(RelaxationLimit, GrowsAsTheRearrangementTimeAtLowPressure) {
+  ProtocolSpec pr;
+  pr.relax_max_s = 2.0;
+  const double rho = 3200, d = 0.025;
+  EXPECT_DOUBLE_EQ(relaxation_limit_s(pr, 1, rho, d), 2.0) << "off by default";
+  pr.relax_max_rearrangement_times = 14;
+  EXPECT_DOUBLE_EQ(relaxation_limit_s(pr, 100, rho, d), 2.0) << "the scene's limit where longer";
+  EXPECT_NEAR(relaxation_limit_s(pr, 1, rho, d), 14 * d * std::sqrt(rho / 1.0), 1e-12);
+  EXPECT_NEAR(relaxation_limit_s(pr, 1, rho, d), 19.799, 1e-3);
+  EXPECT_NEAR(relaxation_limit_s(pr, 0.01, rho, d) / relaxation_limit_s(pr, 1, rho, d), 10.0, 1e-12)
+      << "as P^(-1/2)";
+  EXPECT_NEAR(1 / rearrangement_rate_per_s(1, rho, d), d * std::sqrt(rho), 1e-12);
+}
+
+// The protocol relaxes for that limit: a column held from steady state (a
+// coordination no crystal reaches) relaxes for 10 rearrangement times at 10 kPa,
+// 0.1414 s for 2.5 cm basalt, not the scene's 0.01 s.
+TEST(RelaxationLimit, ColumnThatNeverSettlesRelaxesForTheRearrangementTimes) {
+  const double p = 1e4;
+  ColumnScene scene = testing::small_column(p, 0.5);
+  scene.protocol.relax_max_s = 0.01;
+  scene.protocol.relax_max_rearrangement_times = 10;
+  scene.protocol.steady_min_coordination = 12;
+  scene.protocol.wait_s = 0.001;
+  const SettledColumn again = repressurize(scene, testing::settled_small_column(p));
+  const double expected = 10 * 0.025 * std::sqrt(scene.material.density_kg_m3 / p);
+  ASSERT_FALSE(again.phases.empty());
+  double relaxed = 0;
+  for (const PhaseStats& ph : again.phases)
+    if (ph.phase == Phase::relax) relaxed += ph.simulated_s;
+  // The phase ends at the first step past its length (quiet steps here are
+  // about 2 microseconds).
+  EXPECT_GE(relaxed, expected) << "one relaxation of the full limit";
+  EXPECT_LT(relaxed, expected + 1e-5) << "one relaxation of the full limit";
+  EXPECT_FALSE(again.report.steady);
+  EXPECT_NE(again.report.diagnosis.find("coordination"), std::string::npos) << again.report.diagnosis;
+}
+
 TEST(ColumnProtocol, PulseMovesDownInOrderAndEnergyBudgetCloses) {
   const ColumnScene scene = testing::small_column(100.0, 0.5);
   const WaveRecord rec = run_wave(scene, testing::settled_small_column(100.0));

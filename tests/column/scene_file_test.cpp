@@ -119,14 +119,24 @@ TEST(SceneFile, RelaxationDragAndBalanceLimitsMustBeInRange) {
   const ConfigError drag = error_of(edited("wait_s = 0.5 ", "drag_rearrangement_fraction = -1.0\nwait_s = 0.5 "));
   EXPECT_EQ(drag.key(), "protocol.drag_rearrangement_fraction");
   ASSERT_TRUE(drag.where().has_value());
+  const ConfigError longer =
+      error_of(edited("wait_s = 0.5 ", "relax_max_rearrangement_times = -3.0\nwait_s = 0.5 "));
+  EXPECT_EQ(longer.key(), "protocol.relax_max_rearrangement_times");
+  ASSERT_TRUE(longer.where().has_value());
   const ConfigError ratio = error_of(edited("unbalanced_force_ratio = 1.0e-4", "unbalanced_force_ratio = 2.0"));
   EXPECT_EQ(ratio.key(), "protocol.steady.unbalanced_force_ratio");
   ASSERT_TRUE(ratio.where().has_value());
   // The crystal keeps the drag from its modes; the random columns cap it at
   // the rearrangement rate. Every shipped scene checks the balance of forces.
   EXPECT_EQ(read_scene(kSource + "/scenarios/column/hcp.toml").protocol.drag_rearrangement_fraction, 0.0);
-  for (const char* name : {"rcp.toml", "rcp_small.toml"})
-    EXPECT_GT(read_scene(kSource + "/scenarios/column/" + name).protocol.drag_rearrangement_fraction, 0.0) << name;
+  // The random columns' relaxation may last as many rearrangement times as a
+  // collapse at 1 Pa needs; the crystal's stops at relax_max_s.
+  EXPECT_EQ(read_scene(kSource + "/scenarios/column/hcp.toml").protocol.relax_max_rearrangement_times, 0.0);
+  for (const char* name : {"rcp.toml", "rcp_small.toml"}) {
+    const ProtocolSpec pr = read_scene(kSource + "/scenarios/column/" + name).protocol;
+    EXPECT_GT(pr.drag_rearrangement_fraction, 0.0) << name;
+    EXPECT_EQ(pr.relax_max_rearrangement_times, 14.0) << name;
+  }
   for (const char* name : {"hcp.toml", "hcp_small.toml", "rcp.toml", "rcp_small.toml"})
     EXPECT_DOUBLE_EQ(read_scene(kSource + "/scenarios/column/" + name).protocol.steady_unbalanced_force_ratio, 1e-4)
         << name;

@@ -248,6 +248,21 @@ TEST(SweepFile, ShippedSweepsPassTheAdversarialChecks) {
     EXPECT_NO_THROW(calibrate::read_sweep(kSource + "/scenarios/calibration/" + f + ".toml")) << f;
 }
 
+// The sweeps' [protocol] lengths reach every scene: the shipped sweeps relax
+// each pressure for their own limit, not the random scene's rearrangement times.
+TEST(SweepFile, ProtocolLengthsOverrideEveryScene) {
+  for (const char* f : {"quick", "study"}) {
+    const calibrate::Sweep s = calibrate::read_sweep(kSource + "/scenarios/calibration/" + f + ".toml");
+    for (std::size_t k = 0; k < s.scenes.size(); ++k) {
+      EXPECT_EQ(s.scenes[k].protocol.relax_max_rearrangement_times, 0.0) << f << ' ' << s.packings[k];
+      EXPECT_LT(s.scenes[k].protocol.relax_max_s, 1.0) << f << ' ' << s.packings[k];
+    }
+  }
+  const std::string t = edit(quick_sweep(), "relax_max_rearrangement_times = 0.0", "relax_max_rearrangement_times = -1.0");
+  expect_located(sweep_error(t), "protocol.relax_max_rearrangement_times", kSweepPath,
+                 line_of(t, "relax_max_rearrangement_times = -1.0"), "[0, 1000]", "-1");
+}
+
 TEST(SweepFile, NanPressureIsRejectedAtItsValue) {
   const std::string t = edit(quick_sweep(), "pressures_pa = [1.0,", "pressures_pa = [nan,");
   const ConfigError e = sweep_error(t);
