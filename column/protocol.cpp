@@ -38,12 +38,15 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+/// The mean diameter of the grains as they are [m].
+double mean_grain_diameter(const ParticleStore& p) {
+  double r = 0;
+  for (double ri : p.radius) r += ri;
+  return 2 * r / static_cast<double>(p.size());
+}
+
 double mean_diameter(const ColumnScene& s) {
-  if (s.packing.kind == PackingKind::file) {
-    double sum = 0;
-    for (double r : s.packing.data->grains.radius) sum += 2 * r;
-    return sum / static_cast<double>(s.packing.data->grains.size());
-  }
+  if (s.packing.kind == PackingKind::file) return mean_grain_diameter(s.packing.data->grains);
   return s.packing.kind == PackingKind::rcp ? 0.5 * (s.packing.diameter_min_m + s.packing.diameter_max_m)
                                             : s.packing.diameter_m;
 }
@@ -392,13 +395,6 @@ class PhaseLog {
   ProtocolCursor& cur_;
   Clock::time_point w_;
 };
-
-/// The mean diameter of the grains as they are [m].
-double mean_grain_diameter(const ParticleStore& p) {
-  double r = 0;
-  for (double ri : p.radius) r += ri;
-  return 2 * r / static_cast<double>(p.size());
-}
 
 /// The column's dissipation while it relaxes, sized from its measured modes
 /// (refreshed every 200 steps: they change slowly): a drag of drag_mode_fraction
