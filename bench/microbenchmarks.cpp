@@ -31,6 +31,20 @@ void BM_FullStep(benchmark::State& state) {
 }
 BENCHMARK(BM_FullStep)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond)->UseRealTime();
 
+void BM_FullStepWithLedger(benchmark::State& state) {
+  // The wave run's step: the same column with the energy ledger integrating
+  // every contact's dissipated and stored work.
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  const dem::Simulation& ref = reference_simulation();
+  dem::SimulationSettings settings = ref.settings();
+  settings.contact.energy_ledger = true;
+  dem::Simulation sim(settings, ref.state());
+  for (auto _ : state) sim.step();
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.particles().size()));
+  state.counters["grains"] = static_cast<double>(sim.particles().size());
+}
+BENCHMARK(BM_FullStepWithLedger)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond)->UseRealTime();
+
 void BM_ContactKernel(benchmark::State& state) {
   // The force evaluation alone (pairs, walls, gather), per contact.
   omp_set_num_threads(static_cast<int>(state.range(0)));

@@ -68,6 +68,13 @@ Simulation::Simulation(SimulationSettings settings, SimulationState state)
   domain_.top = st_.top;
   kernel_ = select_kernel(s_.contact);
   r_min_ = *std::min_element(st_.particles.radius.begin(), st_.particles.radius.end());
+  // A state saved under other settings (the ledger or friction switched on)
+  // gets the memory these settings need, zero for what it did not carry; a
+  // state saved under the same settings is left exactly as it was.
+  const std::size_t n = st_.particles.size();
+  for (auto* a : {&st_.ledger.normal_damping_work, &st_.ledger.tangential_work, &st_.ledger.background_work})
+    a->resize(n, 0.0);
+  resize_memory();
 }
 
 std::string Simulation::kernel_name() const { return dem::kernel_name(kernel_); }
