@@ -1,6 +1,7 @@
 // `regoseis collide` and `regoseis chain`: named validation scenes whose answers
 // are known in closed form, printed beside the analytic values.
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -122,12 +123,22 @@ struct BenchOptions {
   long steps = 4000;
   std::string format = "text";
   std::string export_lammps;  // write the scene as a LAMMPS data file first
+  bool ledger = false;        // the wave run's kernel: every contact's work booked
 };
+
+/// How idle OpenMP threads wait, as the environment sets it: sleeping threads
+/// (passive) cost a wake-up at every parallel loop, a third of the two-thread
+/// speed of a step on this project's 2-core machine (docs/performance.md).
+std::string omp_wait_policy() {
+  const char* v = std::getenv("OMP_WAIT_POLICY");
+  return v && *v ? std::string(v) : "default";
+}
 
 void run_bench(const BenchOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const int threads = omp_get_max_threads();
   validation::ReferenceColumn c = validation::reference_column();
+  c.settings.contact.energy_ledger = o.ledger;
   if (!o.export_lammps.empty()) {
     column::LammpsBox box{0, c.settings.domain.lx, 0, c.settings.domain.ly, c.settings.domain.bottom_z,
                           c.settings.domain.top.z};
@@ -157,6 +168,8 @@ void run_bench(const BenchOptions& o) {
     doc["pairs"] = static_cast<long>(sim.neighbors().pairs());
     doc["neighbor_builds"] = static_cast<long>(sim.neighbors().builds);
     doc["kernel"] = sim.kernel_name();
+    doc["energy_ledger"] = o.ledger;
+    doc["omp_wait_policy"] = omp_wait_policy();
     doc["scene"] = "HCP column 9x10x40 of 2.5 cm basalt, ~300 Pa, Mindlin friction, top layer kicked at 0.5 m/s";
     doc["provenance"] = version_line();
     std::cout << doc.dump() << '\n';
@@ -165,6 +178,10 @@ void run_bench(const BenchOptions& o) {
                 sim.particles().size(), sim.neighbors().pairs(), sim.kernel_name().c_str(), c.settings.time_step_s);
     std::printf("%d thread(s): %ld steps in %.3f s = %.3g particle-steps/s (%ld neighbour builds)\n", threads,
                 o.steps, wall, rate, static_cast<long>(sim.neighbors().builds));
+    if (omp_wait_policy() != "default")
+      std::printf("OMP_WAIT_POLICY=%s from the environment (passive: idle threads sleep, and waking them at "
+                  "every parallel loop slows a multi-thread step)\n",
+                  omp_wait_policy().c_str());
   }
   (void)checksum;
 }
@@ -177,6 +194,8 @@ void add_validation_commands(CLI::App& app) {
   b->add_option("--threads", bench->threads, "OpenMP threads (default: all)")->check(CLI::Range(1, 1024));
   b->add_option("--steps", bench->steps, "Steps to time")->check(CLI::Range(10L, 100000000L));
   b->add_option("--format", bench->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  b->add_flag("--ledger", bench->ledger,
+              "Book every contact's work (the energy ledger of a wave run, about 1.7 times the step's cost)");
   b->add_option("--export-lammps", bench->export_lammps,
                 "Also write the scene as a LAMMPS data file (for bench/peer_lammps.sh)");
   b->callback([bench] { run_bench(*bench); });

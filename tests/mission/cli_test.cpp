@@ -280,5 +280,24 @@ TEST(TableCli, BadDistancesAreABadInput) {
   EXPECT_EQ(run_command(bin() + " table --speed-m-s 2000 --distances-m 1,2 --law study --calibration x.h5", dir).status, 2);
 }
 
+TEST(BenchCli, LedgerTimesTheWaveRunsKernelAndTheWaitPolicyIsReported) {
+  // The throughput figure says which kernel it timed and how idle threads
+  // waited, the two things that moved it by a factor 1.7 and by a third.
+  ScratchDir dir;
+  const auto plain = run_command("env -u OMP_WAIT_POLICY " + bin() + " bench --threads 1 --steps 10 --format json", dir);
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_NE(plain.out.find("\"kernel\": \"hertz+tsuji+mindlin\""), std::string::npos) << plain.out;
+  EXPECT_NE(plain.out.find("\"energy_ledger\": false"), std::string::npos) << plain.out;
+  EXPECT_NE(plain.out.find("\"omp_wait_policy\": \"default\""), std::string::npos) << plain.out;
+  const auto ledger =
+      run_command("OMP_WAIT_POLICY=passive " + bin() + " bench --threads 1 --steps 10 --ledger --format json", dir);
+  ASSERT_EQ(ledger.status, 0) << ledger.err;
+  EXPECT_NE(ledger.out.find("\"kernel\": \"hertz+tsuji+mindlin+ledger\""), std::string::npos) << ledger.out;
+  EXPECT_NE(ledger.out.find("\"energy_ledger\": true"), std::string::npos) << ledger.out;
+  EXPECT_NE(ledger.out.find("\"omp_wait_policy\": \"passive\""), std::string::npos) << ledger.out;
+  const auto text = run_command("OMP_WAIT_POLICY=passive " + bin() + " bench --threads 1 --steps 10", dir);
+  EXPECT_NE(text.out.find("OMP_WAIT_POLICY=passive from the environment"), std::string::npos) << text.out;
+}
+
 }  // namespace
 }  // namespace regoseis::mission
