@@ -1,6 +1,7 @@
 // Google Benchmark microbenchmarks on the reference column (validation/
 // reference_column.hpp): the contact kernel per contact, the neighbour build
-// per grain, and a whole step per grain, each at 1 and 2 threads.
+// per grain, and a whole step per grain (also with the energy ledger, a wave
+// run's step), each at 1 and 2 threads.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 

@@ -1,5 +1,6 @@
 // `regoseis collide` and `regoseis chain`: named validation scenes whose answers
-// are known in closed form, printed beside the analytic values.
+// are known in closed form, printed beside the analytic values; `regoseis bench`:
+// throughput on the reference column.
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
