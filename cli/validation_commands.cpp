@@ -128,7 +128,7 @@ struct BenchOptions {
 };
 
 /// How idle OpenMP threads wait, as the environment sets it: sleeping threads
-/// (passive) cost a wake-up at every parallel loop, a third of the two-thread
+/// (passive) cost a wake-up at every parallel loop, about 30% of the two-thread
 /// speed of a step on this project's 2-core machine (docs/performance.md).
 std::string omp_wait_policy() {
   const char* v = std::getenv("OMP_WAIT_POLICY");

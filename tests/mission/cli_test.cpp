@@ -282,7 +282,7 @@ TEST(TableCli, BadDistancesAreABadInput) {
 
 TEST(BenchCli, LedgerTimesTheWaveRunsKernelAndTheWaitPolicyIsReported) {
   // The throughput figure says which kernel it timed and how idle threads
-  // waited, the two things that moved it by a factor 1.7 and by a third.
+  // waited, the two things that moved it by a factor 1.7 and by about 30%.
   ScratchDir dir;
   const auto plain = run_command("env -u OMP_WAIT_POLICY " + bin() + " bench --threads 1 --steps 10 --format json", dir);
   ASSERT_EQ(plain.status, 0) << plain.err;
