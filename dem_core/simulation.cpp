@@ -69,12 +69,23 @@ Simulation::Simulation(SimulationSettings settings, SimulationState state)
   kernel_ = select_kernel(s_.contact);
   r_min_ = *std::min_element(st_.particles.radius.begin(), st_.particles.radius.end());
   // A state saved under other settings (the ledger or friction switched on)
-  // gets the memory these settings need, zero for what it did not carry; a
-  // state saved under the same settings is left exactly as it was.
+  // gets the memory these settings need; a state saved under the same
+  // settings is left exactly as it was.
+  const bool ledger_had_memory = st_.history.walls[0].prev_fd.size() == st_.particles.size();
+  fit_memory_to_settings(ledger_had_memory);
+}
+
+void Simulation::fit_memory_to_settings(bool ledger_had_memory) {
+  resize_memory();
   const std::size_t n = st_.particles.size();
   for (auto* a : {&st_.ledger.normal_damping_work, &st_.ledger.tangential_work, &st_.ledger.background_work})
     a->resize(n, 0.0);
-  resize_memory();
+  // A ledger switched on needs last step's dissipative forces for its first
+  // trapezoid: evaluate them now, without advancing the springs.
+  if (s_.contact.energy_ledger && !ledger_had_memory) {
+    predict_current_velocities();
+    evaluate_forces(0.0, 0.0);
+  }
 }
 
 std::string Simulation::kernel_name() const { return dem::kernel_name(kernel_); }
@@ -358,17 +369,7 @@ void Simulation::set_contact_model(const ContactModel& model) {
   kernel_ = select_kernel(model);
   s_.contact = model;
   fill_pair_constants(st_.particles, s_.contact, st_.neighbors);
-  resize_memory();
-  const std::size_t n = st_.particles.size();
-  st_.ledger.normal_damping_work.resize(n, 0.0);
-  st_.ledger.tangential_work.resize(n, 0.0);
-  st_.ledger.background_work.resize(n, 0.0);
-  // A ledger switched on needs last step's dissipative forces for its first
-  // trapezoid: evaluate them now, without advancing the springs.
-  if (model.energy_ledger && !ledger_was_on) {
-    predict_current_velocities();
-    evaluate_forces(0.0, 0.0);
-  }
+  fit_memory_to_settings(ledger_was_on);
 }
 
 void Simulation::add_velocity(const std::vector<std::int32_t>& grains, Vec3 dv) {

@@ -96,6 +96,9 @@ class Simulation {
 
  private:
   void resize_memory();
+  /// Contact and ledger memory sized for the settings; a ledger that had none
+  /// gets last step's dissipative forces for its first trapezoid.
+  void fit_memory_to_settings(bool ledger_had_memory);
   void predict_current_velocities();  // u = v, for evaluations outside a step
   /// Forces at the current positions and velocities; springs advance by dt
   /// (0 on construction and after changing the model); then velocities get
