@@ -179,10 +179,10 @@ void run_bench(const BenchOptions& o) {
                 sim.particles().size(), sim.neighbors().pairs(), sim.kernel_name().c_str(), c.settings.time_step_s);
     std::printf("%d thread(s): %ld steps in %.3f s = %.3g particle-steps/s (%ld neighbour builds)\n", threads,
                 o.steps, wall, rate, static_cast<long>(sim.neighbors().builds));
-    if (omp_wait_policy() != "default")
+    if (const std::string policy = omp_wait_policy(); policy != "default")
       std::printf("OMP_WAIT_POLICY=%s from the environment (passive: idle threads sleep, and waking them at "
                   "every parallel loop slows a multi-thread step)\n",
-                  omp_wait_policy().c_str());
+                  policy.c_str());
   }
   (void)checksum;
 }
@@ -196,7 +196,7 @@ void add_validation_commands(CLI::App& app) {
   b->add_option("--steps", bench->steps, "Steps to time")->check(CLI::Range(10L, 100000000L));
   b->add_option("--format", bench->format, "text or json")->check(CLI::IsMember({"text", "json"}));
   b->add_flag("--ledger", bench->ledger,
-              "Book every contact's work (the energy ledger of a wave run, about 1.7 times the step's cost)");
+              "Book every contact's work (the energy ledger of a wave run, 1.6 to 2.1 times the step's cost)");
   b->add_option("--export-lammps", bench->export_lammps,
                 "Also write the scene as a LAMMPS data file (for bench/peer_lammps.sh)");
   b->callback([bench] { run_bench(*bench); });

@@ -7,9 +7,10 @@ namespace regoseis::dem {
 
 inline constexpr int kMinParallelItems = 1024;
 /// A flat wall touches one layer of grains (90 to 180 in the study's columns);
-/// waking the other threads for so few costs more than it saves, most of all
-/// when idle threads sleep (OMP_WAIT_POLICY=passive), so walls are shared
-/// out only for boxes wide enough to put a thousand grains against them.
+/// sharing so few out saves nothing measurable and, when idle threads sleep
+/// (OMP_WAIT_POLICY=passive), costs 7% of a ledger step on two threads
+/// (docs/performance.md), so walls are shared out only for boxes wide enough
+/// to put a thousand grains against them.
 inline constexpr int kMinParallelWallItems = 1024;
 
 }  // namespace regoseis::dem
