@@ -14,7 +14,7 @@ namespace regoseis::calibrate {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kAttenuationForm = "ln a = c0 + c_v ln(v / 1 m/s) + c_p ln(P / 1 Pa)";
 constexpr const char* kWaveSpeedForm = "v_p^2 = A + B (P + r0 (v_kick / 1 m/s)^r1)^n";
 constexpr const char* kSpeedPowerForm = "v = v0 (P / 1 Pa)^b";
@@ -30,7 +30,7 @@ json::Value figure(const Estimate& e) {
   v["stderr"] = e.uncertainty;
   return v;
 }
-json::Value figure(double value, double stderr_ = kNaN) { return figure(Estimate{value, stderr_}); }
+json::Value figure(double value, double stderr_ = kNoValue) { return figure(Estimate{value, stderr_}); }
 json::Value interval(const Interval& i) { return json::Value(std::vector<double>{i.min, i.max}); }
 
 Estimate coefficient(const LinearFit& f, std::size_t k) {
@@ -146,7 +146,7 @@ json::Value report_json(const FitReport& fits, const laws::Calibration& calibrat
     const bool have_sq = !p.squared_speed.empty();
     const SquaredSpeedFit best = have_sq ? p.squared_speed[static_cast<std::size_t>(p.best_power_index)] : SquaredSpeedFit{};
     // The power is chosen among three, not estimated: no stderr.
-    o["best_pressure_power"] = figure(have_sq && best.fit.solved ? best.power : kNaN);
+    o["best_pressure_power"] = figure(have_sq && best.fit.solved ? best.power : kNoValue);
     o["best_pressure_power_label"] = have_sq && best.fit.solved ? power_label(best.power) : std::string();
     o["bulk_density_kg_m3"] = figure(p.bulk_density_kg_m3);
 
@@ -212,7 +212,7 @@ json::Value report_json(const FitReport& fits, const laws::Calibration& calibrat
     for (const std::string& label : kick_order(p)) {
       json::Value k = json::Value::object();
       const auto speed_it = p.kick_speed_m_s.find(label);
-      k["kick_speed_m_s"] = speed_it != p.kick_speed_m_s.end() ? speed_it->second : kNaN;
+      k["kick_speed_m_s"] = speed_it != p.kick_speed_m_s.end() ? speed_it->second : kNoValue;
       const auto sit = p.speed_by_kick.find(label);
       const SpeedVsPressure s = sit != p.speed_by_kick.end() ? sit->second : SpeedVsPressure{};
       k["cases"] = s.cases;

@@ -12,8 +12,10 @@ target_compile_options(regoseis_options INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # selection in vector lanes (we never enable floating-point traps); IEEE
 # semantics otherwise (no -ffast-math) so that NaN checks and bit-reproducibility
 # hold. Measured on the reference column: +8% single thread (bench).
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
+# The optimisation level is CMake's per build type (Release: -O3 -DNDEBUG) and
+# is not set here: setting CMAKE_CXX_FLAGS_<CONFIG> in this file would override
+# a build directory's own, as it did until 2026-12-17 to tools/test.sh's
+# sanitizer build ("-O1 -g1", asserts on), which compiled at -O2 -g with NDEBUG.
 target_compile_options(regoseis_options INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-fno-math-errno -fno-trapping-math>)
 # No FMA contraction: a vectorised loop and its scalar remainder must round the
 # same way, or the split of a loop between threads (which moves elements from
@@ -29,3 +31,14 @@ if(REGOSEIS_SANITIZE)
     -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(regoseis_options INTERFACE -fsanitize=address,undefined)
 endif()
+
+# Unity builds for the targets whose files share heavy header-only libraries
+# (the command line: CLI11; the tests: gtest, toml++): fewer, larger
+# translation units, a shorter build. The libraries, the simulation's code
+# among them, keep one object per file, so their optimised code does not
+# depend on this. A build directory with CMAKE_UNITY_BUILD=ON (tools/test.sh's
+# sanitizer build) batches every target. Helpers in anonymous namespaces must
+# therefore have names unique within their target.
+function(regoseis_unity_build target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+endfunction()

@@ -55,35 +55,35 @@ LoadedCalibration load_calibration(const CalibrationChoice& choice,
 }
 
 namespace {
-std::string num(double x) {
+std::string law_number(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", x);
   return buf;
 }
 std::string signed_term(double c, const std::string& what) {
-  return (c < 0 ? " - " : " + ") + num(std::abs(c)) + " " + what;
+  return (c < 0 ? " - " : " + ") + law_number(std::abs(c)) + " " + what;
 }
 std::string range(const laws::Interval& i, const std::string& unit) {
-  return num(i.min) + "-" + num(i.max) + " " + unit;
+  return law_number(i.min) + "-" + law_number(i.max) + " " + unit;
 }
 }  // namespace
 
 std::string describe_attenuation(const laws::AttenuationLaw& law) {
   const auto& c = law.coefficients;
-  std::string s = "ln a = " + num(c[0]);
+  std::string s = "ln a = " + law_number(c[0]);
   if (c[1] != 0.0) s += signed_term(c[1], "ln(v / 1 m/s)");
   if (c[2] != 0.0) s += signed_term(c[2], "ln(P / 1 Pa)");
-  if (law.is_constant()) s += " (a = " + num(std::exp(c[0])) + " per metre)";
+  if (law.is_constant()) s += " (a = " + law_number(std::exp(c[0])) + " per metre)";
   const double sd = std::sqrt(std::max(law.covariance[0], 0.0));
-  if (sd > 0) s += ", sigma(c0) = " + num(sd);
+  if (sd > 0) s += ", sigma(c0) = " + law_number(sd);
   return s;
 }
 
 std::string describe_wave_speed(const laws::WaveSpeedLaw& law) {
-  std::string s = "v_p^2 = " + num(law.intercept_m2_s2.value) + " m^2/s^2 + " + num(law.slope.value) +
-                  " (P + dP)^" + num(law.power);
+  std::string s = "v_p^2 = " + law_number(law.intercept_m2_s2.value) + " m^2/s^2 + " + law_number(law.slope.value) +
+                  " (P + dP)^" + law_number(law.power);
   if (law.rise_coefficient_pa != 0.0)
-    s += ", dP = " + num(law.rise_coefficient_pa) + " Pa (v / 1 m/s)^" + num(law.rise_exponent);
+    s += ", dP = " + law_number(law.rise_coefficient_pa) + " Pa (v / 1 m/s)^" + law_number(law.rise_exponent);
   return s;
 }
 

@@ -12,6 +12,9 @@ add_dependencies(quick_tests regoseis)
 function(regoseis_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  # Unity batches of four files: gtest, toml++ and HDF5's headers are
+  # compiled once per batch instead of once per file (regoseis_unity_build).
+  regoseis_unity_build(${name})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main regoseis_options)
   target_compile_definitions(${name} PRIVATE
     REGOSEIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
