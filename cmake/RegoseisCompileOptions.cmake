@@ -13,9 +13,9 @@ target_compile_options(regoseis_options INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # semantics otherwise (no -ffast-math) so that NaN checks and bit-reproducibility
 # hold. Measured on the reference column: +8% single thread (bench).
 # The optimisation level is CMake's per build type (Release: -O3 -DNDEBUG) and
-# is not set here: setting CMAKE_CXX_FLAGS_<CONFIG> in this file would override
-# a build directory's own, as it did until 2026-12-17 to tools/test.sh's
-# sanitizer build ("-O1 -g1", asserts on), which compiled at -O2 -g with NDEBUG.
+# is not set here: a CMAKE_CXX_FLAGS_<CONFIG> set in this file would override a
+# build directory's own, such as tools/test.sh's sanitizer build ("-O1 -g1",
+# asserts on).
 target_compile_options(regoseis_options INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-fno-math-errno -fno-trapping-math>)
 # No FMA contraction: a vectorised loop and its scalar remainder must round the
 # same way, or the split of a loop between threads (which moves elements from

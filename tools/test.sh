@@ -20,9 +20,6 @@ echo "== tests: ASan + UBSan build (${SECONDS} s so far)"
 # -O1 -g1 without NDEBUG: asserts on, line numbers in reports, a quick compile.
 # A unity build (every target's files compiled in batches): instrumented code
 # of the header-only libraries is compiled once per batch, not once per file.
-# On a 2-core Xeon at 2.0 GHz this build took 1339 s before the flags above
-# took effect (they were overridden by -O2 -g -DNDEBUG until 2026-12-17) and
-# 400 s with them and the unity build.
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DREGOSEIS_SANITIZE=ON -DREGOSEIS_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON
 # Only what that run executes (target quick_tests): the long tests' executables
