@@ -39,6 +39,11 @@ endif()
 # depend on this. A build directory with CMAKE_UNITY_BUILD=ON (tools/test.sh's
 # sanitizer build) batches every target. Helpers in anonymous namespaces must
 # therefore have names unique within their target.
+#   regoseis_unity_build(<target> [BATCH <files per unit, default 4; 0: all>])
 function(regoseis_unity_build target)
-  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  cmake_parse_arguments(U "" "BATCH" "" ${ARGN})
+  if(NOT DEFINED U_BATCH)
+    set(U_BATCH 4)
+  endif()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${U_BATCH})
 endfunction()

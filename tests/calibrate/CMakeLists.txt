@@ -1,6 +1,5 @@
 # calibrate: the fits on synthetic sweeps, the /fits file, the report and the plot script.
-regoseis_test(calibrate_fits_test SOURCES fits_test.cpp LIBS regoseis_fits)
-regoseis_test(calibrate_report_test SOURCES report_test.cpp LIBS regoseis_fits)
+regoseis_test(calibrate_fits_tests SOURCES fits_test.cpp report_test.cpp LIBS regoseis_fits)
 # The sweep: files, a tiny sweep end to end (resume, refit), and mpirun -np 2.
 # Labelled long: column runs, and OpenMPI's own allocations would fail the
 # leak checker of the sanitizer build.
@@ -15,4 +14,5 @@ add_test(NAME LoadTest.TwoHundredCasesUnderMpirunSurviveAKilledRankAndResumeToTh
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mpi_kill_load_test.sh $<TARGET_FILE:regoseis>
           $<TARGET_FILE:calibrate_compare_calibrations> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(LoadTest.TwoHundredCasesUnderMpirunSurviveAKilledRankAndResumeToTheSerialResult
-  PROPERTIES LABELS long TIMEOUT 900 SKIP_RETURN_CODE 77)
+  PROPERTIES LABELS long TIMEOUT 900 SKIP_RETURN_CODE 77
+  COST 1000)  # the longest test: started first, so that it does not run alone at the end

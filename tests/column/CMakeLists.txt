@@ -1,5 +1,6 @@
 add_executable(column_tests protocol_test.cpp cache_test.cpp scene_file_test.cpp checkpoint_test.cpp hard_cases_test.cpp
   file_packing_test.cpp rest_attempts_test.cpp)
+regoseis_unity_build(column_tests)  # as regoseis_test does: unique helper names within the target
 target_link_libraries(column_tests PRIVATE regoseis_column GTest::gtest GTest::gtest_main regoseis_options)
 target_include_directories(column_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set(column_test_cache ${CMAKE_CURRENT_BINARY_DIR}/packings)

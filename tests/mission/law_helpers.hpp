@@ -1,11 +1,12 @@
-// Laws and independent reference solutions for the mission tests: the Lambert W
-// closed form of the round law's thresholds and a high-order quadrature.
+// Laws, paths and independent reference solutions for the mission tests: the
+// Lambert W closed form of the round law's thresholds and a high-order quadrature.
 #pragma once
 
 #include <cmath>
 #include <functional>
 
 #include "calibrate/laws/laws.hpp"
+#include "mission/body.hpp"
 
 namespace regoseis::test {
 
@@ -46,6 +47,14 @@ inline long double gauss_legendre(const std::function<long double(long double)>&
     for (int k = 0; k < 5; ++k) s += w[k] * f(m + 0.5L * h * x[k]);
   }
   return s * 0.5L * h;
+}
+
+/// The same pressure P [Pa] along the whole path.
+inline mission::PathPressure constant_pressure(double p) {
+  mission::PathPressure pp;
+  pp.kind = mission::PathPressure::Kind::Constant;
+  pp.constant_pa = p;
+  return pp;
 }
 
 /// A packing law with ln a = c0 + c_v ln v + c_p ln P and an optional covariance.

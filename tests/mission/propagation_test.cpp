@@ -11,15 +11,9 @@
 namespace regoseis::mission {
 namespace {
 
+using test::constant_pressure;
 using test::gauss_legendre;
 using test::law_with;
-
-PathPressure constant_pressure(double p) {
-  PathPressure pp;
-  pp.kind = PathPressure::Kind::Constant;
-  pp.constant_pa = p;
-  return pp;
-}
 
 Propagation round_law(double v0, double rs = 1.0, double reach = 500.0) {
   return Propagation(laws::study_round_law().packing("rcp"), Source{v0, rs}, constant_pressure(1.0), reach);

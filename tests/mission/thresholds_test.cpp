@@ -11,11 +11,7 @@
 namespace regoseis::mission {
 namespace {
 
-PathPressure constant_pressure(double p) {
-  PathPressure pp;
-  pp.constant_pa = p;
-  return pp;
-}
+using test::constant_pressure;
 
 TEST(Brent, FindsARootToMachinePrecisionInFewEvaluations) {
   int calls = 0;
