@@ -6,11 +6,11 @@ include(GoogleTest)
 add_custom_target(quick_tests)
 add_dependencies(quick_tests regoseis)
 
-# regoseis_test(<name> SOURCES ... LIBS ... [LABELS ...])
-# (Labels must be given here: gtest_discover_tests finds the tests at build
-# time, after set_tests_properties on a list of them could have run.)
+# regoseis_test(<name> SOURCES ... LIBS ... [LABELS ...] [PROPERTIES <ctest property> <value> ...])
+# (Labels and properties must be given here: gtest_discover_tests finds the
+# tests at build time, after set_tests_properties on a list of them could have run.)
 function(regoseis_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   # Unity batches of four files: gtest, toml++ and HDF5's headers are
   # compiled once per batch instead of once per file (regoseis_unity_build).
@@ -22,11 +22,11 @@ function(regoseis_test name)
   if(NOT "long" IN_LIST T_LABELS)
     add_dependencies(quick_tests ${name})
   endif()
+  set(properties TIMEOUT 600 ${T_PROPERTIES})
   if(T_LABELS)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${T_LABELS}")
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    list(APPEND properties LABELS "${T_LABELS}")
   endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 foreach(dir architecture io dem_core column calibrate study mission)

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Sets up (tools/setup.sh), then runs the whole test suite on the optimised
 # build, and every test not labelled `long` (the column and sweep runs, which
-# would take a quarter of an hour under the sanitizers on two cores; the core,
-# io, fits and mission tests all run) again on a build with AddressSanitizer
-# and UndefinedBehaviorSanitizer (build/asan). Exits non-zero on any failure.
+# would take a quarter of an hour under the sanitizers on two cores, and the
+# 1e5-step energy drift; the other core, io, fits and mission tests all run)
+# again on a build with AddressSanitizer and UndefinedBehaviorSanitizer
+# (build/asan). Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
