@@ -56,12 +56,8 @@ void BM_ContactKernel(benchmark::State& state) {
   dem::ForceWorkspace ws;
   const dem::ForceInputs in{sim.settings().time_step_s, {}, 0.0, 0.0};
   for (auto _ : state) {
-    std::visit(
-        [&](const auto& k) {
-          benchmark::DoNotOptimize(
-              dem::compute_forces(k, st.particles, st.neighbors, st.history, st.forces, st.ledger, d, in, ws));
-        },
-        kernel);
+    benchmark::DoNotOptimize(
+        dem::compute_forces(kernel, st.particles, st.neighbors, st.history, st.forces, st.ledger, d, in, ws));
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(st.neighbors.pairs()));
   state.counters["contacts"] = static_cast<double>(st.neighbors.pairs());

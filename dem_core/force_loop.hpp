@@ -448,4 +448,12 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
   return ForceSummary{max_xi};
 }
 
+/// compute_forces with the kernel a contact model selected (select_kernel).
+/// Compiled once, in simulation.cpp, for every kernel: callers outside the
+/// step (the microbenchmarks) time the library's own code and do not compile
+/// the kernels again.
+ForceSummary compute_forces(const AnyKernel& kernel, ParticleStore& p, const NeighborList& nl, ContactHistory& h,
+                            ContactForces& out, EnergyLedger& ledger, Domain& d, const ForceInputs& in,
+                            ForceWorkspace& ws);
+
 }  // namespace regoseis::dem

@@ -156,15 +156,17 @@ void Simulation::predict_current_velocities() {
   workspace_.packed = false;  // evaluate_forces(0) packs u = v
 }
 
+ForceSummary compute_forces(const AnyKernel& kernel, ParticleStore& p, const NeighborList& nl, ContactHistory& h,
+                            ContactForces& out, EnergyLedger& ledger, Domain& d, const ForceInputs& in,
+                            ForceWorkspace& ws) {
+  return std::visit([&](const auto& k) { return compute_forces(k, p, nl, h, out, ledger, d, in, ws); }, kernel);
+}
+
 double Simulation::evaluate_forces(double dt, double kick) {
   ForceInputs in{dt, s_.gravity, s_.background_damping, kick};
   domain_.top = st_.top;
-  const ForceSummary sum = std::visit(
-      [&](const auto& k) {
-        return compute_forces(k, st_.particles, st_.neighbors, st_.history, st_.forces, st_.ledger, domain_, in,
-                              workspace_);
-      },
-      kernel_);
+  const ForceSummary sum =
+      compute_forces(kernel_, st_.particles, st_.neighbors, st_.history, st_.forces, st_.ledger, domain_, in, workspace_);
   st_.top.grain_force_n = domain_.top.grain_force_n;
   return sum.max_overlap;
 }

@@ -26,6 +26,11 @@ function(regoseis_test name)
   if(T_LABELS)
     list(APPEND properties LABELS "${T_LABELS}")
   endif()
+  if("long" IN_LIST T_LABELS)
+    # ctest -j starts tests of higher cost first: the long ones, so that the
+    # quick ones fill the end instead of a long one running alone.
+    list(APPEND properties COST 10)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 

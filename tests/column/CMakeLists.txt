@@ -14,4 +14,4 @@ add_dependencies(column_tests regoseis)
 add_test(NAME ColumnTestCache.Clear COMMAND ${CMAKE_COMMAND} -E rm -rf ${column_test_cache})
 set_tests_properties(ColumnTestCache.Clear PROPERTIES FIXTURES_SETUP column_cache)
 gtest_discover_tests(column_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED column_cache LABELS long)
+  PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED column_cache LABELS long COST 10)  # COST: see regoseis_test
