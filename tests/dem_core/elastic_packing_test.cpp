@@ -1,7 +1,7 @@
 // Conservation laws over a long run: a random dense packing with e = 1 and no
-// friction keeps its energy over 1e5 steps to a small bounded error (velocity
-// Verlet is symplectic), and its horizontal momentum to round-off. Labelled long:
-// a minute under the sanitizers, where the shorter conservation tests run.
+// friction keeps its energy over 1e5 steps, contacts opening and closing, to a
+// small bounded error, and its horizontal momentum to round-off. Labelled long:
+// a minute under the sanitizers, which run the shorter conservation tests.
 #include <gtest/gtest.h>
 
 #include <cmath>
