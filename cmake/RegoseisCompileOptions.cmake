@@ -32,8 +32,8 @@ if(REGOSEIS_SANITIZE)
   target_link_options(regoseis_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Unity builds for the targets whose files share heavy header-only libraries
-# (the command line: CLI11; the tests: gtest, toml++): fewer, larger
+# Unity builds for the targets whose files share heavy headers (the command
+# line: CLI11, header-only; the tests: gtest, toml++, HDF5): fewer, larger
 # translation units, a shorter build. The libraries, the simulation's code
 # among them, keep one object per file, so their optimised code does not
 # depend on this. A build directory with CMAKE_UNITY_BUILD=ON (tools/test.sh's

@@ -7,6 +7,7 @@ add_custom_target(quick_tests)
 add_dependencies(quick_tests regoseis)
 
 # regoseis_test(<name> SOURCES ... LIBS ... [LABELS ...] [PROPERTIES <ctest property> <value> ...])
+# (PROPERTIES come after the defaults below and replace them: TIMEOUT 900.)
 # (Labels and properties must be given here: gtest_discover_tests finds the
 # tests at build time, after set_tests_properties on a list of them could have run.)
 function(regoseis_test name)
