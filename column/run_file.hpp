@@ -13,9 +13,9 @@
 namespace regoseis::column {
 
 inline constexpr const char* kRunLayout = "regoseis-run";
-inline constexpr int kRunLayoutVersion = 1;
+inline constexpr int kRunLayoutVersion = 2;      // 2: the state's ledger keeps per-grain powers
 inline constexpr const char* kPackingLayout = "regoseis-packing";
-inline constexpr int kPackingLayoutVersion = 1;
+inline constexpr int kPackingLayoutVersion = 2;  // 2: likewise
 
 /// Hex key of the settled packing a scene produces: a hash (FNV-1a 64) of the
 /// canonical text of every input that shapes it (packing, material, contact,

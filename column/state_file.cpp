@@ -34,7 +34,6 @@ void get(const io::H5InGroup& g, const std::string& name, std::vector<T>& v) {
 template <class Memory, class F>
 void memory_fields(Memory& m, F&& f) {
   f("sx", m.sx); f("sy", m.sy); f("sz", m.sz);
-  f("prev_fd", m.prev_fd); f("prev_ftx", m.prev_ftx); f("prev_fty", m.prev_fty); f("prev_ftz", m.prev_ftz);
 }
 
 template <class List, class F>
@@ -53,19 +52,20 @@ template <class Forces, class F>
 void force_fields(Forces& c, F&& f) {
   f("fx", c.fx); f("fy", c.fy); f("fz", c.fz);
   f("tix", c.tix); f("tiy", c.tiy); f("tiz", c.tiz); f("tjx", c.tjx); f("tjy", c.tjy); f("tjz", c.tjz);
-  f("overlap", c.overlap); f("damping_work", c.damping_work); f("tangential_work", c.tangential_work);
+  f("overlap", c.overlap); f("damping_power", c.damping_power); f("tangential_power", c.tangential_power);
 }
 
 template <class Wall, class F>
 void wall_force_fields(Wall& w, F&& f) {
   f("fx", w.fx); f("fy", w.fy); f("fz", w.fz); f("tx", w.tx); f("ty", w.ty); f("tz", w.tz);
-  f("overlap", w.overlap); f("damping_work", w.damping_work); f("tangential_work", w.tangential_work);
+  f("overlap", w.overlap); f("damping_power", w.damping_power); f("tangential_power", w.tangential_power);
 }
 
 template <class Ledger, class F>
 void ledger_fields(Ledger& l, F&& f) {
   f("normal_damping_work", l.normal_damping_work); f("tangential_work", l.tangential_work);
   f("background_work", l.background_work);
+  f("normal_damping_power", l.normal_damping_power); f("tangential_power", l.tangential_power);
 }
 
 void write_top(io::H5Group g, const TopWall& t) {

@@ -5,22 +5,15 @@
 
 namespace regoseis::dem {
 
-void ContactMemory::resize(std::size_t n, bool friction, bool ledger) {
-  const std::size_t ns = friction ? n : 0, nl = ledger ? n : 0;
+void ContactMemory::resize(std::size_t n, bool friction) {
+  const std::size_t ns = friction ? n : 0;
   sx.assign(ns, 0.0);
   sy.assign(ns, 0.0);
   sz.assign(ns, 0.0);
-  prev_fd.assign(nl, 0.0);
-  prev_ftx.assign(friction ? nl : 0, 0.0);
-  prev_fty.assign(friction ? nl : 0, 0.0);
-  prev_ftz.assign(friction ? nl : 0, 0.0);
 }
 
 bool ContactMemory::active(std::size_t k) const {
-  if (!sx.empty() && (sx[k] != 0.0 || sy[k] != 0.0 || sz[k] != 0.0)) return true;
-  if (!prev_fd.empty() && prev_fd[k] != 0.0) return true;
-  if (!prev_ftx.empty() && (prev_ftx[k] != 0.0 || prev_fty[k] != 0.0 || prev_ftz[k] != 0.0)) return true;
-  return false;
+  return !sx.empty() && (sx[k] != 0.0 || sy[k] != 0.0 || sz[k] != 0.0);
 }
 
 void ContactHistory::permute_grains(const std::vector<std::int32_t>& order) {
@@ -35,9 +28,8 @@ void ContactHistory::permute_grains(const std::vector<std::int32_t>& order) {
 
 void transfer_pair_memory(const std::vector<std::int64_t>& old_ids, const NeighborList& old_list,
                           const ContactMemory& old_memory, const ParticleStore& p,
-                          const NeighborList& new_list, ContactMemory& new_memory, bool friction,
-                          bool ledger) {
-  new_memory.resize(new_list.pairs(), friction, ledger);
+                          const NeighborList& new_list, ContactMemory& new_memory, bool friction) {
+  new_memory.resize(new_list.pairs(), friction);
   if (old_memory.size() == 0 || old_list.pairs() == 0) return;
 
   // Index the old active contacts by their lower grain id (ids are 0..N-1):
@@ -82,14 +74,6 @@ void transfer_pair_memory(const std::vector<std::int64_t>& old_ids, const Neighb
           new_memory.sx[q] = sign * old_memory.sx[o];
           new_memory.sy[q] = sign * old_memory.sy[o];
           new_memory.sz[q] = sign * old_memory.sz[o];
-        }
-        if (ledger) {
-          new_memory.prev_fd[q] = old_memory.prev_fd[o];
-          if (friction) {
-            new_memory.prev_ftx[q] = sign * old_memory.prev_ftx[o];
-            new_memory.prev_fty[q] = sign * old_memory.prev_fty[o];
-            new_memory.prev_ftz[q] = sign * old_memory.prev_ftz[o];
-          }
         }
         break;
       }

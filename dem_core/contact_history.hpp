@@ -1,5 +1,5 @@
 // The memory of contacts: the tangential spring of every touching pair and wall
-// contact, and (when the energy ledger is on) last step's dissipative forces.
+// contact (the energy ledger keeps its own, per grain: contact_forces.hpp).
 // Pair entries are aligned with the NeighborList; at each rebuild they are carried
 // over by grain identity, so history survives rebuilds, re-sorting and wrap-around.
 #pragma once
@@ -15,21 +15,18 @@
 namespace regoseis::dem {
 
 /// Per-pair (or per-grain, for walls) memory. The spring s is the tangential
-/// displacement of grain i relative to its partner since the contact began [m];
-/// prev_fd / prev_ft are the normal damping force [N] and tangential force on i
-/// [N] of the last evaluation, for the trapezoidal work integral (ledger only).
+/// displacement of grain i relative to its partner since the contact began [m]
+/// (frictional runs; empty otherwise).
 struct ContactMemory {
   std::vector<double> sx, sy, sz;
-  std::vector<double> prev_fd;
-  std::vector<double> prev_ftx, prev_fty, prev_ftz;
 
-  void resize(std::size_t n, bool friction, bool ledger);
-  std::size_t size() const { return std::max(sx.size(), prev_fd.size()); }
+  void resize(std::size_t n, bool friction);
+  std::size_t size() const { return sx.size(); }
   bool active(std::size_t k) const;  // some memory is non-zero
 
   template <class F>
   void for_each_array(F&& f) {
-    f(sx); f(sy); f(sz); f(prev_fd); f(prev_ftx); f(prev_fty); f(prev_ftz);
+    f(sx); f(sy); f(sz);
   }
 };
 
@@ -49,7 +46,6 @@ struct ContactHistory {
 /// of the vectors follows the pair's orientation (i, j) in the new list.
 void transfer_pair_memory(const std::vector<std::int64_t>& old_ids, const NeighborList& old_list,
                           const ContactMemory& old_memory, const ParticleStore& p,
-                          const NeighborList& new_list, ContactMemory& new_memory, bool friction,
-                          bool ledger);
+                          const NeighborList& new_list, ContactMemory& new_memory, bool friction);
 
 }  // namespace regoseis::dem

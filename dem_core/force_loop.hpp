@@ -30,13 +30,12 @@ namespace regoseis::dem {
 /// dt/2, which over-damps (e = 0.1 came out 4-6% low at dt = t_c/50). The
 /// spring then integrates u dt instead of the displacement v(n+1/2) dt; the
 /// two differ by (dt/2) dv over a contact's life, a bounded offset, not a
-/// drift. The energy ledger uses the half-step values, which are the motion.
-struct alignas(64) GrainKinematics {
+/// drift. The energy ledger books the power of the forces on these same
+/// velocities (EnergyLedger), so it gathers nothing more.
+struct alignas(32) GrainKinematics {
   double x, y, z, radius;
-  double ux, uy, uz, pad0;   // predicted velocity [m/s]
+  double ux, uy, uz, pad0;     // predicted velocity [m/s]
   double uwx, uwy, uwz, pad1;  // predicted spin [rad/s]
-  double vx, vy, vz, pad2;   // half-step velocity (ledger)
-  double wx, wy, wz, pad3;   // half-step spin (ledger)
 };
 
 /// Scratch memory of the force loop, kept between steps to avoid allocation.
@@ -51,9 +50,7 @@ inline GrainKinematics kinematics_of(const ParticleStore& p, std::size_t i, doub
   const double a = 0.5 * dt * p.inv_mass[i], b = 0.5 * dt * p.inv_inertia[i];
   return GrainKinematics{p.x[i], p.y[i], p.z[i], p.radius[i],
                          p.vx[i] + a * p.fx[i], p.vy[i] + a * p.fy[i], p.vz[i] + a * p.fz[i], 0.0,
-                         p.wx[i] + b * p.tx[i], p.wy[i] + b * p.ty[i], p.wz[i] + b * p.tz[i], 0.0,
-                         p.vx[i], p.vy[i], p.vz[i], 0.0,
-                         p.wx[i], p.wy[i], p.wz[i], 0.0};
+                         p.wx[i] + b * p.tx[i], p.wy[i] + b * p.ty[i], p.wz[i] + b * p.tz[i], 0.0};
 }
 
 inline void pack_kinematics(const ParticleStore& p, double dt, ForceWorkspace& ws) {
@@ -85,12 +82,12 @@ namespace detail {
 template <class K>
 double wall_contacts(const K& k, const ParticleStore& p, const GrainKinematics* kin,
                      const std::vector<std::int32_t>& cand, ContactMemory& mem, WallForces& out,
-                     double wall_z, double wall_v, double wall_u, double dir, double dt) {
+                     double wall_z, double wall_u, double dir, double dt) {
   const auto nc = static_cast<std::int32_t>(cand.size());
   for (auto* v : {&out.fx, &out.fy, &out.fz, &out.tx, &out.ty, &out.tz, &out.overlap}) v->assign(cand.size(), 0.0);
   if constexpr (K::kLedger) {
-    out.damping_work.assign(cand.size(), 0.0);
-    out.tangential_work.assign(cand.size(), 0.0);
+    out.damping_power.assign(cand.size(), 0.0);
+    out.tangential_power.assign(cand.size(), 0.0);
   }
   double max_xi = 0;
 #pragma omp parallel for schedule(static) reduction(max : max_xi) if (nc >= kMinParallelWallItems)
@@ -101,29 +98,21 @@ double wall_contacts(const K& k, const ParticleStore& p, const GrainKinematics* 
     const double xi = ri - dir * (g.z - wall_z);
     if (!(xi > 0)) {
       if constexpr (K::kFriction) mem.sx[i] = mem.sy[i] = mem.sz[i] = 0;
-      if constexpr (K::kLedger) {
-        mem.prev_fd[i] = 0;
-        if constexpr (K::kFriction) mem.prev_ftx[i] = mem.prev_fty[i] = mem.prev_ftz[i] = 0;
-      }
       continue;
     }
     max_xi = std::max(max_xi, xi);
     const Vec3 nrm{0, 0, dir};
     const double sq = std::sqrt(xi);
     const double kn = HertzNormal::stiffness(k.e_star, ri);
-    // Predicted velocities drive the forces; half-step ones measure the work
-    // (see GrainKinematics).
+    // Velocities predicted to now drive the forces and give their power (see
+    // GrainKinematics); the wall moves at its own predicted velocity.
     const Vec3 urel{g.ux, g.uy, g.uz - wall_u};
+    const double un = dot(urel, nrm);
     const double fe = HertzNormal::force(kn, xi, sq);
     const double gamma = k.damping.coefficient(std::sqrt(p.mass[i] * kn), sq);
-    const double fn = std::max(0.0, fe - gamma * dot(urel, nrm));  // the dashpot never pulls
+    const double fn = std::max(0.0, fe - gamma * un);  // the dashpot never pulls
     Vec3 f = fn * nrm;
-    [[maybe_unused]] const Vec3 vrel{g.vx, g.vy, g.vz - wall_v};
-    if constexpr (K::kLedger) {
-      const double fd = fn - fe;
-      out.damping_work[c] = 0.5 * dt * (fd + mem.prev_fd[i]) * dot(vrel, nrm);
-      mem.prev_fd[i] = fd;
-    }
+    if constexpr (K::kLedger) out.damping_power[c] = (fn - fe) * un;
     if constexpr (K::kFriction) {
       const double ai = ri - 0.5 * xi;
       const Vec3 uc = urel - cross(ai * Vec3{g.uwx, g.uwy, g.uwz}, nrm);
@@ -140,14 +129,7 @@ double wall_contacts(const K& k, const ParticleStore& p, const GrainKinematics* 
       out.tx[c] = torque.x;
       out.ty[c] = torque.y;
       out.tz[c] = torque.z;
-      if constexpr (K::kLedger) {
-        const Vec3 vc = vrel - cross(ai * Vec3{g.wx, g.wy, g.wz}, nrm);
-        const Vec3 prev{mem.prev_ftx[i], mem.prev_fty[i], mem.prev_ftz[i]};
-        out.tangential_work[c] = 0.5 * dt * dot(ft + prev, vc);
-        mem.prev_ftx[i] = ft.x;
-        mem.prev_fty[i] = ft.y;
-        mem.prev_ftz[i] = ft.z;
-      }
+      if constexpr (K::kLedger) out.tangential_power[c] = dot(ft, vt);  // f_t is tangential: f_t.v_c = f_t.v_t
     }
     out.fx[c] = f.x;
     out.fy[c] = f.y;
@@ -180,8 +162,8 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
     for (auto* v : {&out.tix, &out.tiy, &out.tiz, &out.tjx, &out.tjy, &out.tjz}) v->resize(np);
   }
   if constexpr (K::kLedger) {
-    out.damping_work.resize(np);
-    out.tangential_work.resize(np);
+    out.damping_power.resize(np);
+    out.tangential_power.resize(np);
   }
 
   const std::int32_t* __restrict row = nl.row.data();
@@ -202,15 +184,11 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
   [[maybe_unused]] double* __restrict otjx = out.tjx.data();
   [[maybe_unused]] double* __restrict otjy = out.tjy.data();
   [[maybe_unused]] double* __restrict otjz = out.tjz.data();
-  [[maybe_unused]] double* __restrict owd = out.damping_work.data();
-  [[maybe_unused]] double* __restrict owt = out.tangential_work.data();
+  [[maybe_unused]] double* __restrict opd = out.damping_power.data();
+  [[maybe_unused]] double* __restrict opt = out.tangential_power.data();
   [[maybe_unused]] double* __restrict hsx = h.pairs.sx.data();
   [[maybe_unused]] double* __restrict hsy = h.pairs.sy.data();
   [[maybe_unused]] double* __restrict hsz = h.pairs.sz.data();
-  [[maybe_unused]] double* __restrict hfd = h.pairs.prev_fd.data();
-  [[maybe_unused]] double* __restrict hftx = h.pairs.prev_ftx.data();
-  [[maybe_unused]] double* __restrict hfty = h.pairs.prev_fty.data();
-  [[maybe_unused]] double* __restrict hftz = h.pairs.prev_ftz.data();
   const double lx = d.lx, ly = d.ly, dt = in.dt;
   const double alpha = k.damping.alpha;
   [[maybe_unused]] const double mu = [&] {
@@ -254,14 +232,9 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
     double fnet = fn;
     if constexpr (K::kCohesion) fnet -= K::Cohesion::force(coh_f[q], coh_iw[q], xi);
     double fx_ = fnet * nx, fy_ = fnet * ny, fz_ = fnet * nz;
-    if constexpr (K::kLedger) {
-      // Trapezoidal work over the last step: the displacement was dt v(n-1/2)
-      // (half-step velocities) and the force went linearly from its previous
-      // value to this one.
-      const double fd = fn - fe;
-      owd[q] = 0.5 * dt * (fd + hfd[q]) * ((gi.vx - gj.vx) * nx + (gi.vy - gj.vy) * ny + (gi.vz - gj.vz) * nz);
-      hfd[q] = fd;
-    }
+    // The dashpot's power on the pair, f_d u_n = -gamma u_n^2 (or -f_e u_n
+    // where clamped): never positive. The ledger integrates it per grain.
+    if constexpr (K::kLedger) opd[q] = (fn - fe) * un;
     if constexpr (K::kFriction) {
       // advance_tangential_spring (laws/tangential_spring.hpp), spelled out
       // with selections in place of its branches.
@@ -310,17 +283,9 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
       otjx[q] = -aj * cx;
       otjy[q] = -aj * cy;
       otjz[q] = -aj * cz;
-      if constexpr (K::kLedger) {
-        // The work uses the contact points' actual (half-step) motion.
-        const double px = ai * gi.wx + aj * gj.wx, py = ai * gi.wy + aj * gj.wy, pz = ai * gi.wz + aj * gj.wz;
-        const double mx = (gi.vx - gj.vx) - (py * nz - pz * ny);
-        const double my = (gi.vy - gj.vy) - (pz * nx - px * nz);
-        const double mz = (gi.vz - gj.vz) - (px * ny - py * nx);
-        owt[q] = 0.5 * dt * ((ftx + hftx[q]) * mx + (fty + hfty[q]) * my + (ftz + hftz[q]) * mz);
-        hftx[q] = ftx;
-        hfty[q] = fty;
-        hftz[q] = ftz;
-      }
+      // Power of f_t and its torques on the pair, f_t . v_c = f_t . v_t (f_t
+      // lies in the tangent plane): springs, slip and the tangential dashpot.
+      if constexpr (K::kLedger) opt[q] = ftx * vtx + fty * vty + ftz * vtz;
     }
     ofx[q] = -fx_;
     ofy[q] = -fy_;
@@ -330,15 +295,15 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
 
   // (2) Walls, per candidate grain.
   max_xi = std::max(max_xi, detail::wall_contacts(k, p, kin, nl.bottom_candidates, h.walls[kBottom],
-                                                  out.walls[kBottom], d.bottom_z, 0.0, 0.0, 1.0, dt));
+                                                  out.walls[kBottom], d.bottom_z, 0.0, 1.0, dt));
   if (d.has_top()) {
     max_xi = std::max(max_xi, detail::wall_contacts(k, p, kin, nl.top_candidates, h.walls[kTop], out.walls[kTop],
-                                                    d.top.z, d.top.v, d.top.v_predicted, -1.0, dt));
+                                                    d.top.z, d.top.v_predicted, -1.0, dt));
     double up = 0;  // serial sum: same order whatever the thread count
     for (double f : out.walls[kTop].fz) up -= f;
     d.top.grain_force_n = up;
   } else {
-    detail::wall_contacts(k, p, kin, {}, h.walls[kTop], out.walls[kTop], 0.0, 0.0, 0.0, -1.0, dt);
+    detail::wall_contacts(k, p, kin, {}, h.walls[kTop], out.walls[kTop], 0.0, 0.0, -1.0, dt);
     d.top.grain_force_n = 0;
   }
 
@@ -367,6 +332,9 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
   double* __restrict tz = p.tz.data();
   [[maybe_unused]] double* __restrict led_d = ledger.normal_damping_work.data();
   [[maybe_unused]] double* __restrict led_t = ledger.tangential_work.data();
+  [[maybe_unused]] double* __restrict led_pd = ledger.normal_damping_power.data();
+  [[maybe_unused]] double* __restrict led_pt = ledger.tangential_power.data();
+  [[maybe_unused]] const double half_dt = 0.5 * in.dt;
   double* __restrict led_b = ledger.background_work.data();
   const Vec3 g = in.gravity;
   const double drag = in.background_damping, kick = in.kick;
@@ -374,7 +342,7 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
 #pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
   for (std::int32_t i = 0; i < n; ++i) {
     Vec3 F{}, T{};
-    [[maybe_unused]] double w_damp = 0, w_tan = 0;
+    [[maybe_unused]] double p_damp = 0, p_tan = 0;
     for (std::int32_t q = off[i]; q < off[i + 1]; ++q) {
       F.x -= ofx[q];
       F.y -= ofy[q];
@@ -385,8 +353,8 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
         T.z += otiz[q];
       }
       if constexpr (K::kLedger) {
-        w_damp += owd[q];
-        if constexpr (K::kFriction) w_tan += owt[q];
+        p_damp += opd[q];
+        if constexpr (K::kFriction) p_tan += opt[q];
       }
     }
     for (std::int32_t r = ioff[i]; r < ioff[i + 1]; ++r) {
@@ -412,13 +380,17 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
         T.z += walls[w].tz[c];
       }
       if constexpr (K::kLedger) {
-        w_damp += walls[w].damping_work[c];
-        w_tan += walls[w].tangential_work[c];
+        p_damp += walls[w].damping_power[c];
+        if constexpr (K::kFriction) p_tan += walls[w].tangential_power[c];
       }
     }
     if constexpr (K::kLedger) {
-      led_d[i] += w_damp;
-      led_t[i] += w_tan;
+      // The work of the step just taken, the trapezoid of the contacts' power
+      // at its two ends: (P(n) + P(n+1)) dt/2, second order like the step.
+      led_d[i] += half_dt * (led_pd[i] + p_damp);
+      led_t[i] += half_dt * (led_pt[i] + p_tan);
+      led_pd[i] = p_damp;
+      led_pt[i] = p_tan;
     }
     F += mass[i] * g;
     if (drag > 0) {

@@ -56,6 +56,7 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore grains) : s_(s
   st_.ledger.normal_damping_work.assign(n, 0.0);
   st_.ledger.tangential_work.assign(n, 0.0);
   st_.ledger.background_work.assign(n, 0.0);
+  st_.ledger.for_each_memory_array([&](std::vector<double>& a) { a.assign(s_.contact.energy_ledger ? n : 0, 0.0); });
   rebuild();
   predict_current_velocities();
   evaluate_forces(0.0, 0.0);
@@ -71,7 +72,7 @@ Simulation::Simulation(SimulationSettings settings, SimulationState state)
   // A state saved under other settings (the ledger or friction switched on)
   // gets the memory these settings need; a state saved under the same
   // settings is left exactly as it was.
-  const bool ledger_had_memory = st_.history.walls[0].prev_fd.size() == st_.particles.size();
+  const bool ledger_had_memory = st_.ledger.normal_damping_power.size() == st_.particles.size();
   fit_memory_to_settings(ledger_had_memory);
 }
 
@@ -80,8 +81,10 @@ void Simulation::fit_memory_to_settings(bool ledger_had_memory) {
   const std::size_t n = st_.particles.size();
   for (auto* a : {&st_.ledger.normal_damping_work, &st_.ledger.tangential_work, &st_.ledger.background_work})
     a->resize(n, 0.0);
-  // A ledger switched on needs last step's dissipative forces for its first
-  // trapezoid: evaluate them now, without advancing the springs.
+  const std::size_t nm = s_.contact.energy_ledger ? n : 0;
+  st_.ledger.for_each_memory_array([nm](std::vector<double>& a) { a.resize(nm, 0.0); });
+  // A ledger switched on needs the contacts' power now for its first
+  // trapezoid: evaluate it, without advancing the springs (dt = 0).
   if (s_.contact.energy_ledger && !ledger_had_memory) {
     predict_current_velocities();
     evaluate_forces(0.0, 0.0);
@@ -91,7 +94,7 @@ void Simulation::fit_memory_to_settings(bool ledger_had_memory) {
 std::string Simulation::kernel_name() const { return dem::kernel_name(kernel_); }
 
 void Simulation::resize_memory() {
-  const bool friction = s_.contact.frictional(), ledger = s_.contact.energy_ledger;
+  const bool friction = s_.contact.frictional();
   const std::size_t n = st_.particles.size();
   for (auto& w : st_.history.walls) {
     // Keep what exists (a model change keeps persisting contacts' springs).
@@ -99,10 +102,6 @@ void Simulation::resize_memory() {
     fit(w.sx, friction ? n : 0);
     fit(w.sy, friction ? n : 0);
     fit(w.sz, friction ? n : 0);
-    fit(w.prev_fd, ledger ? n : 0);
-    fit(w.prev_ftx, friction && ledger ? n : 0);
-    fit(w.prev_fty, friction && ledger ? n : 0);
-    fit(w.prev_ftz, friction && ledger ? n : 0);
   }
   ContactMemory& m = st_.history.pairs;
   const std::size_t np = st_.neighbors.pairs();
@@ -110,10 +109,6 @@ void Simulation::resize_memory() {
   fit(m.sx, friction ? np : 0);
   fit(m.sy, friction ? np : 0);
   fit(m.sz, friction ? np : 0);
-  fit(m.prev_fd, ledger ? np : 0);
-  fit(m.prev_ftx, friction && ledger ? np : 0);
-  fit(m.prev_fty, friction && ledger ? np : 0);
-  fit(m.prev_ftz, friction && ledger ? np : 0);
 }
 
 void Simulation::rebuild() { rebuild_at(st_.step); }
@@ -135,11 +130,17 @@ void Simulation::rebuild_at(std::int64_t step) {
   const std::vector<std::int64_t> old_ids = p.id;
   const std::vector<std::int32_t> order = sort_by_cell(p, domain_, s_.neighbors);
   st_.history.permute_grains(order);
-  for (auto* a : {&st_.ledger.normal_damping_work, &st_.ledger.tangential_work, &st_.ledger.background_work}) {
-    if (a->size() != order.size()) continue;
-    const auto copy = *a;
-    for (std::size_t k = 0; k < order.size(); ++k) (*a)[k] = copy[order[k]];
-  }
+  // The ledger's per-grain split follows the grains; its totals are what a
+  // budget reads (a pair may change rows at a rebuild, which moves half a
+  // step's work of it from one grain's entry to the other's).
+  auto permute = [&order](std::vector<double>& a) {
+    if (a.size() != order.size()) return;
+    const auto copy = a;
+    for (std::size_t k = 0; k < order.size(); ++k) a[k] = copy[order[k]];
+  };
+  for (auto* a : {&st_.ledger.normal_damping_work, &st_.ledger.tangential_work, &st_.ledger.background_work})
+    permute(*a);
+  st_.ledger.for_each_memory_array(permute);
   NeighborList old_list = std::move(st_.neighbors);
   ContactMemory old_memory = std::move(st_.history.pairs);
   st_.neighbors = NeighborList{};
@@ -147,7 +148,7 @@ void Simulation::rebuild_at(std::int64_t step) {
   build_pairs(p, domain_, s_.neighbors, st_.neighbors);
   fill_pair_constants(p, s_.contact, st_.neighbors);
   transfer_pair_memory(old_ids, old_list, old_memory, p, st_.neighbors, st_.history.pairs,
-                       s_.contact.frictional(), s_.contact.energy_ledger);
+                       s_.contact.frictional());
   resize_memory();
 }
 

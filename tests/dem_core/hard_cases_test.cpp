@@ -522,8 +522,9 @@ GrazeResult graze(double r_small, double r_big) {
                                   std::fabs(pp.fz[idx[1]] + pp.mass[idx[1]] * g)});
       if (q >= 0) {
         const ContactMemory& m = sim.history().pairs;
-        out.spring_after = std::max({out.spring_after, spring_length(m, q), std::fabs(m.prev_ftx[q]),
-                                     std::fabs(m.prev_fty[q]), std::fabs(m.prev_ftz[q])});
+        const auto& power = sim.forces().tangential_power;  // the ledger's: no force, no power
+        out.spring_after = std::max({out.spring_after, spring_length(m, q),
+                                     power.empty() ? 0.0 : std::fabs(power[q])});
       }
     }
     was_touching = touching;

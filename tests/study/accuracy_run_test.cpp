@@ -60,14 +60,24 @@ TEST(AccuracyStudy, EveryKnobHasOneReferenceAndOneDefaultRow) {
 }
 
 TEST(AccuracyStudy, EnergyBudgetErrorIsSecondOrderInTheTimeStep) {
-  // Velocity Verlet: the energy error of a run falls as dt^2, so halving the
-  // step divides it by four; the wave speed converges towards the finest step.
+  // Velocity Verlet and the ledger's trapezoid: the energy error of a run falls
+  // as dt^2, so halving the step divides it by four up to the default step;
+  // from the default to twice it (t_c/25) the next order shows and the error
+  // falls faster (measured order 2.07, 2.14, 2.24 from the finest pair), never
+  // slower. The wave speed converges towards the finest step.
   const auto rows = rows_of(Knob::time_step_fraction);  // fractions 0.005, 0.01, 0.02 (default), 0.04
   ASSERT_EQ(rows.size(), 4u);
+  ASSERT_TRUE(rows[2].is_default);
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const double ratio = rows[k].energy_budget_error / rows[k - 1].energy_budget_error;
     const double steps = rows[k].time_step_s / rows[k - 1].time_step_s;
-    EXPECT_NEAR(ratio / (steps * steps), 1.0, 0.15) << "fractions " << rows[k - 1].value << " -> " << rows[k].value;
+    const double order = std::log(ratio) / std::log(steps);
+    RecordProperty("budget_error_" + std::to_string(rows[k - 1].value), std::to_string(rows[k - 1].energy_budget_error));
+    RecordProperty("order_" + std::to_string(rows[k - 1].value) + "_to_" + std::to_string(rows[k].value),
+                   std::to_string(order));
+    if (k < 3)  // the pairs up to the default step
+      EXPECT_NEAR(ratio / (steps * steps), 1.0, 0.15) << "fractions " << rows[k - 1].value << " -> " << rows[k].value;
+    EXPECT_GT(order, 1.8) << "fractions " << rows[k - 1].value << " -> " << rows[k].value << ": second order at least";
     EXPECT_GT(std::fabs(rows[k].deviation), std::fabs(rows[k - 1].deviation)) << rows[k].value;
   }
   EXPECT_LT(std::fabs(rows[2].deviation), 1e-3);  // the default step: within 0.1 % of converged
