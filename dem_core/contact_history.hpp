@@ -4,7 +4,6 @@
 // over by grain identity, so history survives rebuilds, re-sorting and wrap-around.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
