@@ -1,11 +1,17 @@
 // Google Benchmark microbenchmarks on the reference column (validation/
 // reference_column.hpp): the contact kernel per contact, the neighbour build
 // per grain, and a whole step per grain (also with the energy ledger, a wave
-// run's step), each at 1 and 2 threads.
+// run's step), each at 1 and 2 threads; and a step on a random packing.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
 #include "dem_core/force_loop.hpp"
+#include "dem_core/material.hpp"
+#include "dem_core/packing.hpp"
 #include "dem_core/simulation.hpp"
 #include "validation/reference_column.hpp"
 
@@ -21,6 +27,43 @@ dem::Simulation& reference_simulation() {
     return s;
   }();
   return sim;
+}
+
+/// A random packing the size of the study's random column: 3120 grains of 2 to
+/// 3 cm, uniform in diameter, in its 23.2 cm periodic cell between walls 82 cm
+/// apart (packing fraction 0.60), placed by overlap removal (pairs left closer
+/// than 1e-3 of a radius overlap); friction on, no gravity. About 58% of its
+/// listed pairs touch, against 41 to 44% in the study's random column as it
+/// relaxes (and all in the crystal).
+dem::Simulation& random_simulation() {
+  static dem::Simulation sim = [] {
+    const dem::Material m = dem::basalt();
+    const int n = 3120;
+    const double d_min = 0.02, d_max = 0.03, lx = 0.2323, height = 0.82;
+    dem::Rng rng(1);
+    dem::ParticleStore grains =
+        dem::relaxed_random_packing(n, d_min, d_max, lx, lx, 0.0, height, m.density_kg_m3, 1e-3, rng);
+    dem::SimulationSettings s;
+    s.contact.material = m;
+    s.contact.restitution = 0.1;
+    s.contact.tangential = dem::TangentialModel::mindlin;
+    s.domain.lx = s.domain.ly = lx;
+    s.domain.bottom_z = 0;
+    s.domain.top.mode = dem::TopWallMode::fixed;
+    s.domain.top.z = height;
+    s.neighbors.skin_m = 0.0025;  // the shipped scenes' skin
+    s.time_step_s = 2e-6;
+    dem::Simulation packed(s, std::move(grains));
+    packed.run(100);
+    return packed;
+  }();
+  return sim;
+}
+
+double touching_share(const dem::Simulation& sim) {
+  const auto& ov = sim.forces().overlap;
+  return static_cast<double>(std::count_if(ov.begin(), ov.end(), [](double o) { return o > 0; })) /
+         static_cast<double>(std::max<std::size_t>(ov.size(), 1));
 }
 
 void BM_FullStep(benchmark::State& state) {
@@ -45,6 +88,18 @@ void BM_FullStepWithLedger(benchmark::State& state) {
   state.counters["grains"] = static_cast<double>(sim.particles().size());
 }
 BENCHMARK(BM_FullStepWithLedger)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+void BM_FullStepRandomPacking(benchmark::State& state) {
+  // A quiet phase's step on a random packing (no ledger): 42% of its listed
+  // pairs lie within the skin without touching, where the crystal's all touch.
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  dem::Simulation sim = random_simulation();
+  for (auto _ : state) sim.step();
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.particles().size()));
+  state.counters["grains"] = static_cast<double>(sim.particles().size());
+  state.counters["touching"] = touching_share(sim);
+}
+BENCHMARK(BM_FullStepRandomPacking)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_ContactKernel(benchmark::State& state) {
   // The force evaluation alone (pairs, walls, gather), per contact.

@@ -75,8 +75,9 @@ TEST(AccuracyStudy, EnergyBudgetErrorIsSecondOrderInTheTimeStep) {
     RecordProperty("budget_error_" + std::to_string(rows[k - 1].value), std::to_string(rows[k - 1].energy_budget_error));
     RecordProperty("order_" + std::to_string(rows[k - 1].value) + "_to_" + std::to_string(rows[k].value),
                    std::to_string(order));
-    if (k < 3)  // the pairs up to the default step
+    if (k < 3) {  // the pairs up to the default step
       EXPECT_NEAR(ratio / (steps * steps), 1.0, 0.15) << "fractions " << rows[k - 1].value << " -> " << rows[k].value;
+    }
     EXPECT_GT(order, 1.8) << "fractions " << rows[k - 1].value << " -> " << rows[k].value << ": second order at least";
     EXPECT_GT(std::fabs(rows[k].deviation), std::fabs(rows[k - 1].deviation)) << rows[k].value;
   }
