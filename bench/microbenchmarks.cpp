@@ -31,8 +31,8 @@ dem::Simulation& reference_simulation() {
 
 /// A random packing the size of the study's random column: 3120 grains of 2 to
 /// 3 cm, uniform in diameter, in its 23.2 cm periodic cell between walls 82 cm
-/// apart (packing fraction 0.60), placed by overlap removal (pairs left closer
-/// than 1e-3 of a radius overlap); friction on, no gravity. About 58% of its
+/// apart (packing fraction 0.60), placed by overlap removal (overlaps of up to
+/// 1e-3 of a radius remain); friction on, no gravity. About 58% of its
 /// listed pairs touch, against 41 to 44% in the study's random column as it
 /// relaxes (and all in the crystal).
 dem::Simulation& random_simulation() {
@@ -66,37 +66,36 @@ double touching_share(const dem::Simulation& sim) {
          static_cast<double>(std::max<std::size_t>(ov.size(), 1));
 }
 
-void BM_FullStep(benchmark::State& state) {
+/// Times whole steps of `sim` on range(0) threads; items are particle-steps.
+void time_steps(benchmark::State& state, dem::Simulation& sim) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  dem::Simulation sim = reference_simulation();
   for (auto _ : state) sim.step();
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.particles().size()));
   state.counters["grains"] = static_cast<double>(sim.particles().size());
+}
+
+void BM_FullStep(benchmark::State& state) {
+  dem::Simulation sim = reference_simulation();
+  time_steps(state, sim);
 }
 BENCHMARK(BM_FullStep)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_FullStepWithLedger(benchmark::State& state) {
   // The wave run's step: the same column with the energy ledger integrating
   // every contact's dissipated and stored work.
-  omp_set_num_threads(static_cast<int>(state.range(0)));
   const dem::Simulation& ref = reference_simulation();
   dem::SimulationSettings settings = ref.settings();
   settings.contact.energy_ledger = true;
   dem::Simulation sim(settings, ref.state());
-  for (auto _ : state) sim.step();
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.particles().size()));
-  state.counters["grains"] = static_cast<double>(sim.particles().size());
+  time_steps(state, sim);
 }
 BENCHMARK(BM_FullStepWithLedger)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_FullStepRandomPacking(benchmark::State& state) {
-  // A quiet phase's step on a random packing (no ledger): 42% of its listed
-  // pairs lie within the skin without touching, where the crystal's all touch.
-  omp_set_num_threads(static_cast<int>(state.range(0)));
+  // A quiet phase's step on a random packing (no ledger): about 42% of its
+  // listed pairs lie within the skin without touching; the crystal's all touch.
   dem::Simulation sim = random_simulation();
-  for (auto _ : state) sim.step();
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.particles().size()));
-  state.counters["grains"] = static_cast<double>(sim.particles().size());
+  time_steps(state, sim);
   state.counters["touching"] = touching_share(sim);
 }
 BENCHMARK(BM_FullStepRandomPacking)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond)->UseRealTime();
