@@ -458,7 +458,9 @@ struct GrazeResult {
   int contact_steps = 0, sliding_steps = 0;
   std::int64_t rebuilds_in_contact = 0;
   double max_spring = 0;
-  double spring_after = 0;        // largest |s| and |prev f_t| of the pair once apart
+  double spring_after = 0;        // largest |s| of the pair's spring once apart [m]
+  double power_after = 0;         // largest |f_t . v_t| the ledger books for the pair once apart [W]
+  int listed_after = 0;           // steps apart with the pair still in the list and its power booked
   double force_after = 0;         // largest force on the small grain beyond gravity once apart [N]
   double first_spring_ratio = 0;  // re-contact: |s| / (dt |v_t|) at its first step
 };
@@ -523,14 +525,18 @@ GrazeResult graze(double r_small, double r_big) {
       if (q >= 0) {
         const ContactMemory& m = sim.history().pairs;
         const auto& power = sim.forces().tangential_power;  // the ledger's: no force, no power
-        out.spring_after = std::max({out.spring_after, spring_length(m, q),
-                                     power.empty() ? 0.0 : std::fabs(power[q])});
+        out.spring_after = std::max(out.spring_after, spring_length(m, q));
+        if (!power.empty()) {
+          out.power_after = std::max(out.power_after, std::fabs(power[q]));
+          ++out.listed_after;
+        }
       }
     }
     was_touching = touching;
   }
   out.rebuilds_in_contact = builds_at_part - builds0;
   EXPECT_TRUE(parted) << "the small grain must leave the big one";
+  EXPECT_GT(out.listed_after, 0) << "the pair stays listed for a while once apart, so the checks above ran";
 
   // Throw it back at the big grain, obliquely, after a rebuild.
   sim.rebuild();
@@ -574,7 +580,8 @@ TEST(HardCases, BigAndSmallGrainSlidingPastEachOtherSeparateCleanlyAndDropTheirS
     EXPECT_GT(r.sliding_steps, r.contact_steps / 2) << "the grain slides (|f_t| = mu f_n)";
     EXPECT_GT(r.max_spring, 0);
     EXPECT_GT(r.rebuilds_in_contact, 3) << "the spring is carried over rebuilds while touching";
-    EXPECT_EQ(r.spring_after, 0.0) << "no spring or tangential force remembered once apart";
+    EXPECT_EQ(r.spring_after, 0.0) << "no spring remembered once apart";
+    EXPECT_EQ(r.power_after, 0.0) << "no tangential force, hence no power, once apart";
     EXPECT_EQ(r.force_after, 0.0) << "once apart, gravity alone acts (no spurious sticking)";
     EXPECT_NEAR(r.first_spring_ratio, 1.0, 1e-9) << "a new contact starts from zero: |s| = dt |v_t| at its first step";
     const std::string tag = "ratio_" + format_value(d_big / d_small) + "_";
@@ -582,7 +589,9 @@ TEST(HardCases, BigAndSmallGrainSlidingPastEachOtherSeparateCleanlyAndDropTheirS
     record(tag + "sliding_steps", r.sliding_steps);
     record(tag + "rebuilds_in_contact", static_cast<double>(r.rebuilds_in_contact));
     record(tag + "max_spring_m", r.max_spring);
-    record(tag + "spring_after_separation", r.spring_after);
+    record(tag + "spring_after_separation_m", r.spring_after);
+    record(tag + "tangential_power_after_separation_w", r.power_after);
+    record(tag + "steps_listed_after_separation", r.listed_after);
     record(tag + "first_step_spring_over_dt_vt", r.first_spring_ratio);
   }
 }
