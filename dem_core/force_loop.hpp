@@ -204,7 +204,8 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
 
   // (1) Pairs: one independent evaluation per pair, written without branches
   // (apart, sliding and the clamp are selections) so that the compiler runs
-  // eight pairs per instruction on AVX-512. A pair apart produces zero force
+  // it in vector lanes (four pairs an instruction with GCC 12's 256-bit
+  // vectors on AVX-512; docs/performance.md). A pair apart produces zero force
   // and clears its memory: a new contact starts a new spring.
 #pragma omp parallel for simd schedule(static) reduction(max : max_xi) if (npairs >= kMinParallelItems)
   for (std::int32_t q = 0; q < npairs; ++q) {
