@@ -32,9 +32,9 @@ dem::Simulation& reference_simulation() {
 /// A random packing the size of the study's random column: 3120 grains of 2 to
 /// 3 cm, uniform in diameter, in its 23.2 cm periodic cell between walls 82 cm
 /// apart (packing fraction 0.60), placed by overlap removal (overlaps of up to
-/// 1e-3 of a radius remain); friction on, no gravity. About 58% of its
-/// listed pairs touch, against 41 to 44% in the study's random column as it
-/// relaxes (and all in the crystal).
+/// 1e-3 of a radius remain); friction on, no gravity. 62% of its listed
+/// pairs touch (fewer as the timed steps let those overlaps relax), against
+/// 41 to 44% in the study's random column as it relaxes (and all in the crystal).
 dem::Simulation& random_simulation() {
   static dem::Simulation sim = [] {
     const dem::Material m = dem::basalt();
@@ -92,11 +92,13 @@ void BM_FullStepWithLedger(benchmark::State& state) {
 BENCHMARK(BM_FullStepWithLedger)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_FullStepRandomPacking(benchmark::State& state) {
-  // A quiet phase's step on a random packing (no ledger): about 42% of its
-  // listed pairs lie within the skin without touching; the crystal's all touch.
+  // A quiet phase's step on a random packing (no ledger; random_simulation).
+  // The share is the fixture's, read before the timed steps move the grains,
+  // so that it does not depend on how many steps the benchmark chose to run.
   dem::Simulation sim = random_simulation();
+  const double touching = touching_share(sim);
   time_steps(state, sim);
-  state.counters["touching"] = touching_share(sim);
+  state.counters["touching"] = touching;
 }
 BENCHMARK(BM_FullStepRandomPacking)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond)->UseRealTime();
 
