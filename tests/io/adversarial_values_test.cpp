@@ -244,8 +244,33 @@ TEST(SceneFile, SnapshotIntervalOf1e308IsRejected) {
 // ---------------------------------------------------------------- sweep files
 
 TEST(SweepFile, ShippedSweepsPassTheAdversarialChecks) {
-  for (const char* f : {"quick", "study"})
+  for (const char* f :
+       {"quick", "study", "scatter_fresh", "scatter_path", "scatter_fresh_study", "scatter_path_study"})
     EXPECT_NO_THROW(calibrate::read_sweep(kSource + "/scenarios/calibration/" + f + ".toml")) << f;
+}
+
+// The pressure path is judged against fresh settling on the study's random
+// column as the scene ships it: the two sweeps differ in `settle` only, and
+// neither shortens the scene's relaxations or rest attempts (a path step that
+// relaxed for less than a fresh settle would look cheaper for that reason).
+TEST(SweepFile, StudyColumnScatterSweepsDifferOnlyInHowThePackingReachesItsPressure) {
+  const std::string dir = kSource + "/scenarios/calibration/";
+  const calibrate::Sweep fresh = calibrate::read_sweep(dir + "scatter_fresh_study.toml");
+  const calibrate::Sweep path = calibrate::read_sweep(dir + "scatter_path_study.toml");
+  const column::ColumnScene shipped = column::read_scene(kSource + "/scenarios/column/rcp.toml");
+  EXPECT_EQ(fresh.settle, calibrate::SettleMode::fresh);
+  EXPECT_EQ(path.settle, calibrate::SettleMode::pressure_path);
+  for (const calibrate::Sweep* s : {&fresh, &path}) {
+    ASSERT_EQ(s->scenes.size(), 1u);
+    EXPECT_EQ(s->seeds, (std::vector<std::uint64_t>{1, 2, 3, 4, 5, 6}));
+    EXPECT_EQ(s->pressures_pa, (std::vector<double>{100.0, 10000.0}));
+    const column::ProtocolSpec& p = s->scenes[0].protocol;
+    EXPECT_EQ(p.relax_max_s, shipped.protocol.relax_max_s);
+    EXPECT_EQ(p.relax_max_rearrangement_times, shipped.protocol.relax_max_rearrangement_times);
+    EXPECT_EQ(p.rest_attempts, shipped.protocol.rest_attempts);
+    EXPECT_EQ(p.wait_s, shipped.protocol.wait_s);
+    EXPECT_EQ(s->scenes[0].packing.grains, shipped.packing.grains);
+  }
 }
 
 // The sweeps' [protocol] lengths reach every scene: the shipped sweeps relax
