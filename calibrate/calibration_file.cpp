@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "calibrate/case_store.hpp"
-#include "calibrate/fit_file.hpp"
-#include "calibrate/laws/law_file.hpp"
+#include "calibrate/fits_group.hpp"
+#include "calibrate/laws/laws_group.hpp"
 #include "common/errors.hpp"
 #include "io/hdf5_file.hpp"
 

@@ -83,7 +83,7 @@ laws::Calibration calibration_from_fits(const FitReport& fits, const std::vector
       w.rise_exponent = rl.solved ? rl.coefficients[1] : 1.0;
       w.pressure_pa = pf.wave_speed_pressure_pa;
       w.kick_speed_m_s = pf.wave_speed_kick_speed_m_s;
-      // The reader refuses such a law (calibrate/laws/law_file.cpp): never
+      // The reader refuses such a law (calibrate/laws/laws_group.cpp): never
       // write one that mission cannot read; name it failed instead.
       if (const std::string why = w.imaginary_speed_in_range(); !why.empty()) {
         pl.failed_laws.push_back("wave_speed: " + why);

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "column/scene_file.hpp"
+#include "column/scene_reader.hpp"
 #include "common/errors.hpp"
 #include "common/format.hpp"
 #include "common/physical_ranges.hpp"

@@ -6,15 +6,13 @@
 #include <sstream>
 
 #include "column/checkpoint_file.hpp"
-#include "column/observables.hpp"
-#include "column/run_file.hpp"
+#include "column/experiment.hpp"
 #include "common/errors.hpp"
 
 namespace regoseis::calibrate {
 
 CaseResult case_result(const Sweep& s, const Case& c, const column::SettledColumn& settled,
-                       const column::WaveRecord& rec) {
-  const column::Observables o = column::compute_observables(rec);
+                       const column::WaveRecord& rec, const column::Observables& o) {
   CaseResult r;
   r.packing = s.packings[c.packing];
   r.overburden_pa = s.pressures_pa[c.pressure];
@@ -63,10 +61,10 @@ std::string settle_checkpoint_path(const CaseStore& store, const CaseGroup& grou
 
 namespace {
 
-/// Settles a group's first packing, continuing the checkpoint a stopped run
-/// left, writing one on a stop and periodically, and removing it at the end.
-column::SettledColumn settle_with_checkpoints(const column::ColumnScene& scene, const std::string& path,
-                                             const SweepOptions& o) {
+/// Settles a group's first packing (or finds it in the cache), continuing the
+/// checkpoint a stopped run left, writing one on a stop and periodically.
+column::Packing settle_with_checkpoints(const column::Experiment& exp, const column::ColumnScene& scene,
+                                        const std::string& path, const SweepOptions& o) {
   std::optional<column::Checkpoint> resume;
   std::error_code ec;
   if (std::filesystem::exists(path, ec)) {
@@ -82,7 +80,7 @@ column::SettledColumn settle_with_checkpoints(const column::ColumnScene& scene, 
   control.resume_hint = o.control.resume_hint;
   control.checkpoint_interval_s = o.checkpoint_interval_s > 0 ? o.checkpoint_interval_s : 1e300;
   control.save_checkpoint = [&](const column::Checkpoint& ck) { column::write_checkpoint(path, scene, ck); };
-  return column::settle_column(scene, o.column_progress, control, resume ? &*resume : nullptr);
+  return exp.settle(scene, control, resume ? &*resume : nullptr);
 }
 
 }  // namespace
@@ -110,13 +108,17 @@ std::size_t run_sweep(const Sweep& s, const CaseStore& store, const SweepOptions
     p.eta_s = ran > 0 ? p.wall_s / static_cast<double>(ran) * static_cast<double>(p.total - p.done) : -1;
     o.progress(p);
   };
-  const column::PackingCache cache(o.cache_dir.empty() ? column::default_cache_dir() : o.cache_dir);
+  // The wave and a path step are stop-only: they rerun from their start.
+  column::RunControl stop_only;
+  stop_only.stop_requested = o.control.stop_requested;
+  stop_only.resume_hint = o.control.resume_hint;
+  const column::Experiment exp({o.cache_dir, o.use_cache, o.column_progress, stop_only});
   std::size_t ran = 0;
   for (const CaseGroup* g : mine) {
     bool todo = false;
     for (const Case& c : g->cases) todo = todo || !store.has(c.id);
     if (!todo) continue;
-    std::optional<column::SettledColumn> settled;
+    std::optional<column::Packing> settled;
     std::size_t settled_pressure = SIZE_MAX;
     // The settle or path step this run made for the next stored case (none
     // when the packing came from the cache): its cost, counted once.
@@ -129,47 +131,34 @@ std::size_t run_sweep(const Sweep& s, const CaseStore& store, const SweepOptions
         // A new pressure: settle from scratch (the first of a group), or step
         // the piston from the previous pressure along the path.
         const bool first = !settled.has_value();
-        if (!first) history << (history.tellp() > 0 ? " " : "path ") << s.pressures_pa[settled_pressure];
-        const std::string hist = first ? "" : history.str();
-        std::optional<column::SettledColumn> cached;
-        if (o.use_cache) cached = cache.load(scene, hist);
-        const std::string ck_path = settle_checkpoint_path(store, *g);
-        if (cached) {
-          settled = std::move(cached);
-        } else if (first) {
+        if (first) {
+          const std::string ck_path = settle_checkpoint_path(store, *g);
           std::error_code ec;
           report(c.id + (std::filesystem::exists(ck_path, ec) ? ": settling (from its checkpoint)" : ": settling"));
-          settled = settle_with_checkpoints(scene, ck_path, o);
-          if (o.use_cache) cache.store(scene, *settled, hist);
-          pending_steps = settled->settle_steps;
-          pending_wall_s = settled->settle_wall_time_s;
-        } else {
-          report(c.id + ": repressurizing");
-          settled = column::repressurize(scene, *settled, o.column_progress, o.control);
-          if (o.use_cache) cache.store(scene, *settled, hist);
-          pending_steps = settled->settle_steps;
-          pending_wall_s = settled->settle_wall_time_s;
-        }
-        if (first) {
+          settled = settle_with_checkpoints(exp, scene, ck_path, o);
           // The settle is done (or was in the cache): its checkpoint has served.
-          std::error_code ec;
           std::filesystem::remove(ck_path, ec);
+        } else {
+          history << (history.tellp() > 0 ? " " : "path ") << s.pressures_pa[settled_pressure];
+          report(c.id + ": repressurizing");
+          settled = exp.repressurize(scene, *settled, history.str());
         }
+        pending_steps = settled->steps;
+        pending_wall_s = settled->wall_s;
         settled_pressure = c.pressure;
       }
       if (store.has(c.id)) continue;
       report(c.id + ": wave");
-      const column::WaveRecord rec = column::run_wave(scene, *settled, o.column_progress, {}, o.control);
+      const column::WaveRun wave = exp.wave(scene, settled->column);
       StoredCase sc;
       sc.id = c.id;
-      sc.result = case_result(s, c, *settled, rec);
+      sc.result = case_result(s, c, settled->column, wave.record, wave.observables);
       sc.result.settle_steps = pending_steps;
       sc.result.settle_wall_time_s = pending_wall_s;
       pending_steps = 0;
       pending_wall_s = 0;
-      sc.time_s = rec.time_s;
-      for (std::size_t k = 0; k < rec.time_s.size() && 9 * k + 8 < rec.container_stress_pa.size(); ++k)
-        sc.container_vertical_stress_pa.push_back(rec.container_stress_pa[9 * k + 8]);
+      sc.time_s = wave.record.time_s;
+      sc.container_vertical_stress_pa = wave.record.container_vertical_stress_pa();
       store.put(sc);
       ++ran;
       ++p.done;

@@ -8,6 +8,7 @@
 
 #include "calibrate/case_store.hpp"
 #include "calibrate/sweep.hpp"
+#include "column/observables.hpp"
 #include "column/protocol.hpp"
 
 namespace regoseis::calibrate {
@@ -46,7 +47,7 @@ std::string settle_checkpoint_path(const CaseStore& store, const CaseGroup& grou
 
 /// The column result as the fits see it.
 CaseResult case_result(const Sweep& s, const Case& c, const column::SettledColumn& settled,
-                       const column::WaveRecord& rec);
+                       const column::WaveRecord& rec, const column::Observables& o);
 
 /// Runs every case of this rank's groups that `store` does not hold yet.
 /// Returns the number of cases run.

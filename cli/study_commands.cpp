@@ -19,7 +19,7 @@
 #include "common/printable.hpp"
 #include "common/provenance.hpp"
 #include "io/atomic_file.hpp"
-#include "study/accuracy_file.hpp"
+#include "study/accuracy_output.hpp"
 #include "study/accuracy_study.hpp"
 
 namespace regoseis::cli {

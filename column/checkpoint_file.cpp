@@ -1,7 +1,7 @@
 #include "column/checkpoint_file.hpp"
 
-#include "column/run_file.hpp"
-#include "column/state_file.hpp"
+#include "column/packing_cache.hpp"
+#include "column/state_group.hpp"
 #include "common/errors.hpp"
 #include "io/hdf5_file.hpp"
 

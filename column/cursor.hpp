@@ -28,7 +28,7 @@ struct PhaseStats {
   double top_pressure_pa = 0, bottom_pressure_pa = 0;
 };
 
-/// The column's slow modes measured from its contacts (protocol.cpp).
+/// The column's slow modes measured from its contacts (dissipation.cpp).
 struct ColumnModes {
   double lowest_rad_s = 0, piston_critical_n_s_m = 0, transit_s = 0;
 };

@@ -184,8 +184,7 @@ Observables compute_observables(const WaveRecord& rec, PeakLocation how) {
   o.wave_speed_m_s = o.arrived ? o.travel_distance_m / o.arrival_time_s : kNaN;
 
   if (!rec.container_stress_pa.empty()) {
-    std::vector<double> szz;
-    for (std::size_t k = 0; k < ns; ++k) szz.push_back(rec.container_stress_pa[9 * k + 8]);
+    const std::vector<double> szz = rec.container_vertical_stress_pa();
     const Rise vertical = rise_at(rec.time_s, szz, o.arrived ? o.arrival_time_s : kNaN);
     o.pressure_before_pa = szz.front();
     o.pressure_rise_pa = vertical.rise;

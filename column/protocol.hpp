@@ -103,6 +103,8 @@ struct WaveRecord {
   double time_step_s = 0;
   std::int64_t steps = 0;
   double wall_time_s = 0;
+  /// The container's sigma_zz per sample [Pa] (empty without the stress probe).
+  std::vector<double> container_vertical_stress_pa() const;
 };
 
 /// Builds the initial packing and the periodic cell for a scene (no settling).

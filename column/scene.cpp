@@ -270,7 +270,7 @@ void ColumnScene::validate() const {
     for (double m : p.data->grains.mass) column_mass_kg += m;
   } else {
     // The random packing's square cell holds the grains' volume at the settled
-    // packing fraction over the target height (column/protocol.cpp).
+    // packing fraction over the target height (column/initial_column.cpp).
     const double volume = random_grain_volume_m3(p);
     const double side = cell_width_m(*this);
     if (!(side >= reach))

@@ -1,6 +1,6 @@
 // A column scene: everything one seismic column experiment needs (docs/method.md
 // section 2), as typed, unit-named fields. Parsed from TOML at the edge
-// (scene_file.hpp); the protocol and the core never see a key.
+// (scene_reader.hpp); the protocol and the core never see a key.
 #pragma once
 
 #include <cstdint>
@@ -36,7 +36,7 @@ struct PackingSpec {
   int sites_y = 10;
   int layers = 40;
   double diameter_m = 0.025;
-  // A given packing (kind file), read at the edge (scene_file.cpp): the grains
+  // A given packing (kind file), read at the edge (scene_reader.cpp): the grains
   // in the data file's order with the scene's material density, in a periodic
   // cell from the file's x-y box (shifted to start at 0), between fixed walls.
   std::string file;                          // the data file as the scene names it

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "calibrate/laws/law_file.hpp"
+#include "calibrate/laws/laws_group.hpp"
 #include "common/errors.hpp"
 #include "common/format.hpp"
 

@@ -6,9 +6,8 @@
 #include <map>
 #include <optional>
 
-#include "column/observables.hpp"
-#include "column/run_file.hpp"
-#include "column/scene_file.hpp"
+#include "column/experiment.hpp"
+#include "column/scene_reader.hpp"
 #include "common/errors.hpp"
 #include "common/physical_ranges.hpp"
 #include "io/file_kind.hpp"
@@ -225,7 +224,7 @@ std::size_t count_runs(const AccuracyStudy& s) {
 }
 
 std::vector<AccuracyRow> run_accuracy_study(const AccuracyStudy& s, const StudyOptions& o) {
-  const column::PackingCache cache(o.cache_dir.empty() ? column::default_cache_dir() : o.cache_dir);
+  const column::Experiment exp({o.cache_dir, o.use_cache, o.column_progress, o.control});
   StudyProgress progress;
   progress.total = count_runs(s);
   auto report = [&](const std::string& what) {
@@ -235,14 +234,9 @@ std::vector<AccuracyRow> run_accuracy_study(const AccuracyStudy& s, const StudyO
   // A packing settles once per setting and is shared by the kicks: from the
   // packing cache, or settled here (and stored).
   auto settle = [&](const column::ColumnScene& scene) {
-    std::optional<column::SettledColumn> c;
-    if (o.use_cache) c = cache.load(scene);
-    if (!c) {
-      report(scene.name + " at " + format_value(scene.protocol.overburden_pa) + " Pa: settling");
-      c = column::settle_column(scene, o.column_progress, o.control);
-      if (o.use_cache) cache.store(scene, *c);
-    }
-    return std::move(*c);
+    report(scene.name + " at " + format_value(scene.protocol.overburden_pa) + " Pa: " +
+           (exp.has_cached(scene) ? "packing from the cache" : "settling"));
+    return exp.settle(scene).column;
   };
 
   std::vector<AccuracyRow> rows;
@@ -269,11 +263,13 @@ std::vector<AccuracyRow> run_accuracy_study(const AccuracyStudy& s, const StudyO
             }
             report(sc.name + " " + format_value(pressure) + " Pa " + format_value(kick) + " m/s: " +
                    knob_name(ks.knob) + " = " + format_value(value));
-            const column::WaveRecord rec = column::run_wave(v, *from, o.column_progress, {}, o.control);
+            const column::WaveRun wave = exp.wave(v, *from);
+            const column::WaveRecord& rec = wave.record;
             ++progress.done;
             for (const column::PeakLocation how : {column::PeakLocation::interpolated, column::PeakLocation::largest_sample}) {
               if (how == column::PeakLocation::largest_sample && ks.knob != Knob::sample_interval) break;
-              const column::Observables ob = column::compute_observables(rec, how);
+              const column::Observables ob =
+                  how == column::PeakLocation::interpolated ? wave.observables : column::compute_observables(rec, how);
               AccuracyRow r;
               r.scene = sc.name;
               r.packing = column::packing_kind_name(sc.packing.kind);

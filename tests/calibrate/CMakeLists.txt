@@ -1,5 +1,5 @@
 # calibrate: the fits on synthetic sweeps, the /fits file, the report and the plot script.
-regoseis_test(calibrate_fits_tests SOURCES fits_test.cpp report_test.cpp LIBS regoseis_fits)
+regoseis_test(calibrate_fits_tests SOURCES fits_test.cpp gates_test.cpp report_test.cpp LIBS regoseis_fits)
 # The shipped calibration: made by a clean commit whose dem_core/ and column/
 # are HEAD's, its fitted cases gated, its laws what a refit gives (reads git).
 regoseis_test(calibrate_shipped_test SOURCES shipped_calibration_test.cpp LIBS regoseis_calibrate)

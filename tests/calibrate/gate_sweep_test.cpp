@@ -12,7 +12,7 @@
 #include "calibrate/calibration_file.hpp"
 #include "calibrate/fits.hpp"
 #include "calibrate/gates.hpp"
-#include "calibrate/laws/law_file.hpp"
+#include "calibrate/laws/laws_group.hpp"
 
 namespace regoseis::calibrate {
 namespace {

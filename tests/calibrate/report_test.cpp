@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "calibrate/fit_file.hpp"
+#include "calibrate/fits_group.hpp"
 #include "calibrate/fits.hpp"
-#include "calibrate/laws/law_file.hpp"
+#include "calibrate/laws/laws_group.hpp"
 #include "calibrate/report.hpp"
 #include "common/errors.hpp"
 #include "io/hdf5_file.hpp"

@@ -21,7 +21,10 @@
 #include <vector>
 
 #include "../support/command.hpp"
+#include <gtest/gtest.h>
+
 #include "calibrate/case_result.hpp"
+#include "calibrate/fits.hpp"
 
 namespace regoseis::test {
 
@@ -132,6 +135,12 @@ inline std::vector<calibrate::CaseResult> synthetic_sweep(const SweepModel& m, s
   for (const std::string& k : m.kicks)
     for (double p : m.pressures_pa) cases.push_back(synthetic_case(m, p, k, rng, seed));
   return cases;
+}
+
+/// The fits of a sweep of one packing.
+inline const calibrate::PackingFits& only_packing(const calibrate::FitReport& r) {
+  EXPECT_EQ(r.packings.size(), 1u);
+  return r.packings.front();
 }
 
 }  // namespace regoseis::test

@@ -14,6 +14,6 @@ add_dependencies(column_tests regoseis)
 
 # Quick column tests (no settling): the scene parser and the packing cache's
 # key. Run by both builds of tools/test.sh.
-regoseis_test(column_quick_tests SOURCES packing_key_test.cpp scene_file_test.cpp LIBS regoseis_column)
+regoseis_test(column_quick_tests SOURCES packing_key_test.cpp scene_reader_test.cpp LIBS regoseis_column)
 add_dependencies(column_quick_tests regoseis)
 target_compile_definitions(column_quick_tests PRIVATE REGOSEIS_CMAKE="${CMAKE_COMMAND}")

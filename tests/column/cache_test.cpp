@@ -7,9 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "column/run_file.hpp"
+#include "column/packing_cache.hpp"
+#include "column/run_writer.hpp"
 #include "common/errors.hpp"
-#include "column/state_file.hpp"
+#include "column/state_group.hpp"
 #include "io/hdf5_file.hpp"
 #include "small_column.hpp"
 

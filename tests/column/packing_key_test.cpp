@@ -10,7 +10,7 @@
 #include <regex>
 
 #include "../support/command.hpp"
-#include "column/run_file.hpp"
+#include "column/packing_cache.hpp"
 #include "column/scene.hpp"
 #include "common/provenance.hpp"
 

@@ -9,7 +9,8 @@
 #include <optional>
 
 #include "column/protocol.hpp"
-#include "column/run_file.hpp"
+#include "column/packing_cache.hpp"
+#include "column/run_writer.hpp"
 #include "column/scene.hpp"
 
 namespace regoseis::column::testing {

@@ -2,7 +2,10 @@
 // lattices and random packings in a periodic cell, with the study's basalt.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 #include "dem_core/material.hpp"
 #include "dem_core/packing.hpp"
@@ -38,5 +41,11 @@ inline SimulationSettings cell_settings(double lx, double ly, const ContactModel
 
 /// Effective mass of two equal basalt grains of radius r.
 inline double pair_mass(double r) { return 0.5 * sphere_mass(r, basalt().density_kg_m3); }
+
+/// A pair of grains by their ids, smaller first.
+using IdPair = std::pair<std::int64_t, std::int64_t>;
+inline IdPair id_pair(const ParticleStore& p, std::size_t i, std::size_t j) {
+  return {std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])};
+}
 
 }  // namespace regoseis::dem::testing

@@ -15,7 +15,7 @@
 
 #include "calibrate/sweep.hpp"
 #include "column/lammps_data.hpp"
-#include "column/scene_file.hpp"
+#include "column/scene_reader.hpp"
 #include "common/errors.hpp"
 #include "io/toml_reader.hpp"
 #include "mission/scenario.hpp"

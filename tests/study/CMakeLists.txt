@@ -1,6 +1,6 @@
 # study: the accuracy study's file, its knobs, and a tiny study end to end
 # (library and command line). The end-to-end tests settle columns: labelled long.
-regoseis_test(study_file_test SOURCES accuracy_file_test.cpp LIBS regoseis_study)
+regoseis_test(study_file_test SOURCES accuracy_output_test.cpp LIBS regoseis_study)
 target_include_directories(study_file_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # Each of its tests runs the tiny study on packings cached in the build tree: one
 # at a time, so that the first settles them and the others reuse them (run side

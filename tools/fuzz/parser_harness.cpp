@@ -12,11 +12,11 @@
 #include <typeinfo>
 
 #include "calibrate/calibration_file.hpp"
-#include "calibrate/laws/law_file.hpp"
+#include "calibrate/laws/laws_group.hpp"
 #include "calibrate/sweep.hpp"
 #include "column/lammps_data.hpp"
 #include "column/scene.hpp"
-#include "column/scene_file.hpp"
+#include "column/scene_reader.hpp"
 #include "common/errors.hpp"
 #include "io/file_seal.hpp"
 #include "io/toml_reader.hpp"

@@ -22,7 +22,7 @@
 
 #include "calibrate/calibration_file.hpp"
 #include "calibrate/fits.hpp"
-#include "calibrate/laws/law_file.hpp"
+#include "calibrate/laws/laws_group.hpp"
 #include "column/lammps_data.hpp"
 #include "column/protocol.hpp"
 #include "common/provenance.hpp"

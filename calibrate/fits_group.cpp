@@ -1,7 +1,7 @@
 // The /fits group (docs/file_formats.md, "Calibration file: /fits"): estimates
 // as float64[2] (value, one-sigma uncertainty), intervals as float64[2] (min,
 // max), each LinearFit as a group, counts and flags as int64 attributes.
-#include "calibrate/fit_file.hpp"
+#include "calibrate/fits_group.hpp"
 
 #include <algorithm>
 #include <cstdint>

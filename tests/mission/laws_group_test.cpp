@@ -1,7 +1,7 @@
 // The /laws group of a calibration file: written by write_laws, read back by
 // read_calibration without loss; missing, truncated and foreign files give a
 // clear IoError (no crash, no HDF5 error trace); a mission run on such a file.
-#include "calibrate/laws/law_file.hpp"
+#include "calibrate/laws/laws_group.hpp"
 
 #include <gtest/gtest.h>
 

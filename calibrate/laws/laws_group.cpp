@@ -4,7 +4,7 @@
 // Reading validates every law: a law that could not have been fitted (a
 // covariance that is not a covariance, a squared speed that goes negative
 // inside its own range) is refused, naming the file, dataset and value.
-#include "calibrate/laws/law_file.hpp"
+#include "calibrate/laws/laws_group.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -1,6 +1,7 @@
-#include "column/state_file.hpp"
+#include "column/state_group.hpp"
 
 #include <cstring>
+#include <limits>
 #include <optional>
 
 #include "common/errors.hpp"
@@ -225,6 +226,82 @@ SimulationSettings read_settings(const io::H5InGroup& g) {
   s.background_damping = g.attribute_double("background_damping_per_s");
   s.time_step_s = g.attribute_double("time_step_s");
   s.overlap_limit = g.attribute_double("overlap_limit");
+  return s;
+}
+
+namespace {
+
+void write_report(io::H5Group g, const PackingReport& r) {
+  g.attribute("coordination", r.coordination);
+  g.attribute("coordination_nonrattler", r.coordination_nonrattler);
+  g.attribute("rattler_fraction", r.rattler_fraction);
+  g.attribute("packing_fraction", r.packing_fraction);
+  g.attribute("height_m", r.height_m);
+  g.attribute("top_pressure_pa", r.top_pressure_pa);
+  g.attribute("bottom_pressure_pa", r.bottom_pressure_pa);
+  g.attribute("max_overlap_ratio", r.max_overlap_ratio);
+  g.attribute("unbalanced_force_ratio", r.unbalanced_force_ratio);
+  g.attribute("mean_friction_mobilisation", r.mean_friction_mobilisation);
+  g.attribute("sliding_contact_fraction", r.sliding_contact_fraction);
+  g.attribute("kinetic_energy_j", r.kinetic_energy_j);
+  g.attribute("piston_speed_m_s", r.piston_speed_m_s);
+  g.attribute("steady", static_cast<std::int64_t>(r.steady));
+  g.attribute("jammed", static_cast<std::int64_t>(r.jammed));
+  g.attribute("diagnosis", r.diagnosis);
+  g.write("slice_centre_m", r.slice_centre_m);
+  g.write("slice_vertical_stress_pa", r.slice_vertical_stress_pa);
+}
+
+PackingReport read_report(const io::H5InGroup& g) {
+  PackingReport r;
+  r.coordination = g.attribute_double("coordination");
+  r.coordination_nonrattler = g.attribute_double("coordination_nonrattler");
+  r.rattler_fraction = g.attribute_double("rattler_fraction");
+  r.packing_fraction = g.attribute_double("packing_fraction");
+  r.height_m = g.attribute_double("height_m");
+  r.top_pressure_pa = g.attribute_double("top_pressure_pa");
+  r.bottom_pressure_pa = g.attribute_double("bottom_pressure_pa");
+  r.max_overlap_ratio = g.attribute_double("max_overlap_ratio");
+  // Packings cached before these were measured: unknown.
+  auto later = [&g](const char* name) {
+    return g.has_attribute(name) ? g.attribute_double(name) : std::numeric_limits<double>::quiet_NaN();
+  };
+  r.unbalanced_force_ratio = later("unbalanced_force_ratio");
+  r.mean_friction_mobilisation = later("mean_friction_mobilisation");
+  r.sliding_contact_fraction = later("sliding_contact_fraction");
+  r.kinetic_energy_j = g.attribute_double("kinetic_energy_j");
+  r.piston_speed_m_s = g.attribute_double("piston_speed_m_s");
+  r.steady = g.attribute_int("steady") != 0;
+  r.jammed = g.attribute_int("jammed") != 0;
+  r.diagnosis = g.attribute_string("diagnosis");
+  r.slice_centre_m = g.doubles("slice_centre_m");
+  r.slice_vertical_stress_pa = g.doubles("slice_vertical_stress_pa");
+  return r;
+}
+
+}  // namespace
+
+void write_settled(io::H5Group g, const SettledColumn& s) {
+  io::H5Group settings = g.group("settings");
+  write_settings(settings, s.settings);
+  io::H5Group st = g.group("state");
+  write_state(st, s.state);
+  write_report(g.group("report"), s.report);
+  g.attribute("settle_wall_time_s", s.settle_wall_time_s);
+  g.attribute("settle_steps", static_cast<std::int64_t>(s.settle_steps));
+  g.attribute("piston_mass_kg", s.piston_mass_kg);
+  g.attribute("piston_damping_n_s_m", s.piston_damping_n_s_m);
+}
+
+SettledColumn read_settled(const io::H5InGroup& g) {
+  SettledColumn s;
+  s.settings = read_settings(g.group("settings"));
+  s.state = read_state(g.group("state"));
+  s.report = read_report(g.group("report"));
+  s.settle_wall_time_s = g.attribute_double("settle_wall_time_s");
+  s.settle_steps = g.attribute_int("settle_steps");
+  s.piston_mass_kg = g.attribute_double("piston_mass_kg");
+  s.piston_damping_n_s_m = g.attribute_double("piston_damping_n_s_m");
   return s;
 }
 

@@ -1,4 +1,4 @@
-#include "study/accuracy_file.hpp"
+#include "study/accuracy_output.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,25 +1,23 @@
-// What a column run leaves on disk: one HDF5 run file (scene, settled packing,
-// time series, observables, provenance), and the settled-packing cache keyed by
-// everything that determines a packing, so that the kicks at one pressure
-// settle once and a rerun with the same inputs does not settle again.
+// The settled-packing cache: a packing is keyed by everything that determines
+// it (the code, packing, material, contact, protocol up to the wait, numerics),
+// so that the kicks at one pressure settle once and a rerun with the same
+// inputs does not settle again.
 #pragma once
 
 #include <optional>
 #include <string>
 
-#include "column/observables.hpp"
 #include "column/protocol.hpp"
 
 namespace regoseis::column {
 
-inline constexpr const char* kRunLayout = "regoseis-run";
-inline constexpr int kRunLayoutVersion = 2;      // 2: the state's ledger keeps per-grain powers
 inline constexpr const char* kPackingLayout = "regoseis-packing";
-inline constexpr int kPackingLayoutVersion = 2;  // 2: likewise
+inline constexpr int kPackingLayoutVersion = 2;  // 2: the state's ledger keeps per-grain powers
 
 /// Hex key of the settled packing a scene produces: a hash (FNV-1a 64) of the
 /// canonical text of every input that shapes it (packing, material, contact,
-/// protocol up to the wait, numerics) and of the code (version and commit).
+/// protocol up to the wait, numerics) and of the code that settles it (a
+/// digest of dem_core/, column/ and the compiler, made at build time).
 /// The kick, the record and the probes do not enter it.
 /// `history` names how the packing was reached when not settled from scratch
 /// (a sweep's pressure path: "path 50000 20000 ..."); it enters the key.
@@ -44,15 +42,5 @@ class PackingCache {
  private:
   std::string dir_;
 };
-
-struct RunProvenance {
-  std::string version, git_commit, date;
-  int threads = 0;
-  bool packing_from_cache = false;
-  std::string packing_key;
-};
-
-void write_run_file(const std::string& path, const ColumnScene& scene, const SettledColumn& settled,
-                    const WaveRecord& record, const Observables& obs, const RunProvenance& prov, bool overwrite);
 
 }  // namespace regoseis::column

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "column/scene_file.hpp"
+#include "column/scene_reader.hpp"
 #include "common/errors.hpp"
 
 namespace regoseis::column {

@@ -1,4 +1,4 @@
-#include "column/scene_file.hpp"
+#include "column/scene_reader.hpp"
 
 #include <filesystem>
 #include <memory>
