@@ -235,14 +235,12 @@ double wall_contacts(const K& k, const ParticleStore& p, const GrainKinematics* 
 /// velocities (above), advancing the contact memory by one step `in.dt`. Also updates
 /// the top wall's grain force. Contract: `nl` was built for the current order of
 /// `p`; memory arrays are sized for `nl` and `p`.
+/// (1) The pair phase of compute_forces: every listed pair's contact, stored
+/// per pair in `out` (sized here); springs advanced by `dt`. `kin` holds the
+/// grains' packed kinematics (pack_kinematics). Returns the largest overlap [m].
 template <class K>
-ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl, ContactHistory& h,
-                            ContactForces& out, EnergyLedger& ledger, Domain& d, const ForceInputs& in,
-                            ForceWorkspace& ws) {
-  const auto n = static_cast<std::int32_t>(p.size());
-  if (!ws.packed) pack_kinematics(p, in.dt, ws);
-  ws.packed = false;  // a new step's motion invalidates it
-  const GrainKinematics* __restrict kin = ws.kin.data();
+double pair_forces(const K& k, const NeighborList& nl, ContactHistory& h, ContactForces& out, const Domain& d,
+                   double dt, const GrainKinematics* __restrict kin) {
   const std::size_t np = nl.pairs();
   out.fx.resize(np);
   out.fy.resize(np);
@@ -256,7 +254,7 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
     out.tangential_power.resize(np);
   }
 
-  const detail::PairStreams streams{ws.kin.data(),
+  const detail::PairStreams streams{kin,
                                     nl.row.data(),
                                     nl.partner.data(),
                                     nl.shift_x.data(),
@@ -281,7 +279,7 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
                                     out.damping_power.data(),
                                     out.tangential_power.data()};
   const K laws = k;  // the laws' constants, by value (registers in the loop)
-  const double lx = d.lx, ly = d.ly, dt = in.dt;
+  const double lx = d.lx, ly = d.ly;
   const auto npairs = static_cast<std::int32_t>(np);
   double max_xi = 0;
 
@@ -290,6 +288,19 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
 #pragma omp parallel for simd schedule(static) reduction(max : max_xi) if (npairs >= kMinParallelItems)
   for (std::int32_t q = 0; q < npairs; ++q)
     max_xi = std::max(max_xi, detail::pair_contact(laws, streams, lx, ly, dt, q));
+  return max_xi;
+}
+
+template <class K>
+ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl, ContactHistory& h,
+                            ContactForces& out, EnergyLedger& ledger, Domain& d, const ForceInputs& in,
+                            ForceWorkspace& ws) {
+  const auto n = static_cast<std::int32_t>(p.size());
+  if (!ws.packed) pack_kinematics(p, in.dt, ws);
+  ws.packed = false;  // a new step's motion invalidates it
+  const GrainKinematics* __restrict kin = ws.kin.data();
+  const double dt = in.dt;
+  double max_xi = pair_forces(k, nl, h, out, d, dt, kin);
 
   // (2) Walls, per candidate grain.
   max_xi = std::max(max_xi, detail::wall_contacts(k, p, kin, nl.bottom_candidates, h.walls[kBottom],
@@ -436,5 +447,13 @@ ForceSummary compute_forces(const K& k, ParticleStore& p, const NeighborList& nl
 ForceSummary compute_forces(const AnyKernel& kernel, ParticleStore& p, const NeighborList& nl, ContactHistory& h,
                             ContactForces& out, EnergyLedger& ledger, Domain& d, const ForceInputs& in,
                             ForceWorkspace& ws);
+
+/// The pair phase alone (pair_forces) with the kernel a contact model selected,
+/// on the kinematics packed in `ws` (packed here when there are none): what
+/// the roofline's pair row times (bench/roofline.cpp). Compiled once, in
+/// simulation.cpp.
+double compute_pair_forces(const AnyKernel& kernel, const ParticleStore& p, const NeighborList& nl,
+                           ContactHistory& h, ContactForces& out, const Domain& d, const ForceInputs& in,
+                           ForceWorkspace& ws);
 
 }  // namespace regoseis::dem

@@ -163,6 +163,13 @@ ForceSummary compute_forces(const AnyKernel& kernel, ParticleStore& p, const Nei
   return std::visit([&](const auto& k) { return compute_forces(k, p, nl, h, out, ledger, d, in, ws); }, kernel);
 }
 
+double compute_pair_forces(const AnyKernel& kernel, const ParticleStore& p, const NeighborList& nl,
+                           ContactHistory& h, ContactForces& out, const Domain& d, const ForceInputs& in,
+                           ForceWorkspace& ws) {
+  if (ws.kin.size() != p.size()) pack_kinematics(p, in.dt, ws);
+  return std::visit([&](const auto& k) { return pair_forces(k, nl, h, out, d, in.dt, ws.kin.data()); }, kernel);
+}
+
 double Simulation::evaluate_forces(double dt, double kick) {
   ForceInputs in{dt, s_.gravity, s_.background_damping, kick};
   domain_.top = st_.top;

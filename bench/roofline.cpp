@@ -1,0 +1,174 @@
+// The roofline's measurements (docs/performance.md, "Roofline"): what this
+// CPU allows (memory bandwidth at the pair phase's working set and beyond the
+// caches; vector multiply-add and square-root/divide throughput, with the
+// project's own flags: -O3 -march=native -ffp-contract=off, so a multiply and
+// an add are two instructions, as in the pair loop), and the phases of a step
+// that the step's own benchmarks do not time alone: the pair phase and the
+// slice probe. Each on 1 and 2 threads.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "dem_core/force_loop.hpp"
+#include "dem_core/probes/slice_energy.hpp"
+#include "dem_core/simulation.hpp"
+#include "validation/reference_column.hpp"
+
+namespace {
+
+using namespace regoseis;
+
+void set_threads(benchmark::State& state) { omp_set_num_threads(static_cast<int>(state.range(0))); }
+
+// ------------------------------------------------------------- the ceilings
+
+/// STREAM's triad a = b + s c over three arrays of `range(1)` KiB in all:
+/// 24 bytes an element moved (the store's read for ownership not counted, as
+/// STREAM does). 4 MiB is the pair phase's working set on the reference
+/// column (21 330 pairs, about 150 bytes each, and 3600 grains' kinematics).
+void BM_Triad(benchmark::State& state) {
+  set_threads(state);
+  const auto n = static_cast<std::int64_t>(state.range(1)) * 1024 / 24;
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  double* __restrict pa = a.data();
+  const double* __restrict pb = b.data();
+  const double* __restrict pc = c.data();
+  const double s = 0.5;
+  for (auto _ : state) {
+#pragma omp parallel for simd schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) pa[i] = pb[i] + s * pc[i];
+    benchmark::DoNotOptimize(pa);
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(state.iterations() * n * 24);
+}
+BENCHMARK(BM_Triad)
+    ->ArgsProduct({{1, 2}, {4096, 512 * 1024}})
+    ->ArgNames({"threads", "KiB"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+
+/// Independent multiply-then-add chains (x = x m + a), 16 vectors of 8 doubles
+/// a thread so that the adders' latency is hidden: the peak rate of the
+/// arithmetic the pair loop does. Items are flops (two an update).
+void BM_MulAddPeak(benchmark::State& state) {
+  set_threads(state);
+  constexpr int kLanes = 128, kRounds = 32768;
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+#pragma omp parallel num_threads(threads)
+    {
+      alignas(64) double x[kLanes];
+      for (int l = 0; l < kLanes; ++l) x[l] = 1.0 + 1e-3 * l;
+      const double m = 0.999999, add = 1e-6;
+      for (int r = 0; r < kRounds; ++r) {
+#pragma omp simd aligned(x : 64)
+        for (int l = 0; l < kLanes; ++l) x[l] = x[l] * m + add;
+      }
+      benchmark::DoNotOptimize(x);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * threads * kLanes * kRounds * 2);
+}
+BENCHMARK(BM_MulAddPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+/// Independent chains of one square root and one division (x = 1 / (sqrt(x)
+/// + 1), which stays near 0.57): the pair loop needs four of each a pair.
+/// Items are square roots plus divisions.
+void BM_SqrtDivPeak(benchmark::State& state) {
+  set_threads(state);
+  constexpr int kLanes = 128, kRounds = 4096;
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+#pragma omp parallel num_threads(threads)
+    {
+      alignas(64) double x[kLanes];
+      for (int l = 0; l < kLanes; ++l) x[l] = 0.5 + 1e-3 * l;
+      for (int r = 0; r < kRounds; ++r) {
+#pragma omp simd aligned(x : 64)
+        for (int l = 0; l < kLanes; ++l) x[l] = 1.0 / (std::sqrt(x[l]) + 1.0);
+      }
+      benchmark::DoNotOptimize(x);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * threads * kLanes * kRounds * 2);
+}
+BENCHMARK(BM_SqrtDivPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+/// Indexed loads as the pair loop makes them: for each of 8192 pairs in the
+/// reference column's order (grain i by row, its partner j), the ten doubles
+/// of both grains' packed kinematics (GrainKinematics, 96 bytes a grain, 3600
+/// grains: 345 KB, in the core's own cache), summed so that nothing is
+/// dropped. Items are doubles loaded through an index.
+void BM_GatherPeak(benchmark::State& state) {
+  set_threads(state);
+  const auto c = validation::reference_column();
+  dem::Simulation sim(c.settings, c.grains);
+  const dem::NeighborList& nl = sim.neighbors();
+  const auto np = static_cast<std::int32_t>(nl.pairs());
+  dem::ForceWorkspace ws;
+  dem::pack_kinematics(sim.particles(), c.settings.time_step_s, ws);
+  const dem::GrainKinematics* __restrict kin = ws.kin.data();
+  const std::int32_t* __restrict row = nl.row.data();
+  const std::int32_t* __restrict partner = nl.partner.data();
+  std::vector<double> out(static_cast<std::size_t>(np));
+  double* __restrict o = out.data();
+  for (auto _ : state) {
+#pragma omp parallel for simd schedule(static)
+    for (std::int32_t q = 0; q < np; ++q) {
+      const dem::GrainKinematics& a = kin[row[q]];
+      const dem::GrainKinematics& b = kin[partner[q]];
+      o[q] = a.x + a.y + a.z + a.radius + a.ux + a.uy + a.uz + a.uwx + a.uwy + a.uwz + b.x + b.y + b.z +
+             b.radius + b.ux + b.uy + b.uz + b.uwx + b.uwy + b.uwz;
+    }
+    benchmark::DoNotOptimize(o);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * np * 20);
+}
+BENCHMARK(BM_GatherPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+// ------------------------------------------------------------- the phases
+
+dem::Simulation reference_after_warmup() {
+  const auto c = validation::reference_column();
+  dem::Simulation s(c.settings, c.grains);
+  s.run(100);
+  return s;
+}
+
+/// The pair phase alone (dem::pair_forces, the library's compiled kernel):
+/// every listed pair's contact, per pair.
+void BM_PairPhase(benchmark::State& state) {
+  set_threads(state);
+  dem::Simulation sim = reference_after_warmup();
+  dem::SimulationState st = sim.state();
+  const dem::Domain d = sim.domain();
+  const dem::AnyKernel kernel = dem::select_kernel(sim.settings().contact);
+  dem::ForceWorkspace ws;
+  const dem::ForceInputs in{sim.settings().time_step_s, {}, 0.0, 0.0};
+  dem::pack_kinematics(st.particles, in.dt, ws);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        dem::compute_pair_forces(kernel, st.particles, st.neighbors, st.history, st.forces, d, in, ws));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(st.neighbors.pairs()));
+  state.counters["contacts"] = static_cast<double>(st.neighbors.pairs());
+}
+BENCHMARK(BM_PairPhase)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+/// One sample of the slice energies (the wave run's probe, every 25 steps in
+/// `regoseis bench`), per grain.
+void BM_SliceEnergyProbe(benchmark::State& state) {
+  set_threads(state);
+  const dem::Simulation sim = reference_after_warmup();
+  const dem::SliceEnergyProbe probe{validation::reference_column().slices};
+  for (auto _ : state) benchmark::DoNotOptimize(probe.sample(sim.particles()));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.particles().size()));
+}
+BENCHMARK(BM_SliceEnergyProbe)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+}  // namespace
