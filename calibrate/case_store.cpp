@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <limits>
+#include <optional>
+#include <type_traits>
 
 #include "common/errors.hpp"
 #include "io/hdf5_file.hpp"
@@ -10,101 +12,106 @@ namespace regoseis::calibrate {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+/// A field that cases stored before it was measured lack: read as NaN.
+struct Later {
+  double& value;
+};
+struct LaterConst {
+  const double& value;
+};
+
+/// Every field of a stored case under its name in the file, once: the writer
+/// and the reader walk this one list, so a new field is one line here.
+template <class Stored, class F>
+void case_fields(Stored& s, F&& f) {
+  auto& c = s.result;
+  f("id", s.id);
+  f("packing", c.packing);
+  f("overburden_pa", c.overburden_pa);
+  f("kick_speed_m_s", c.kick_speed_m_s);
+  f("kick_label", c.kick_label);
+  f("tensile_strength_pa", c.tensile_strength_pa);
+  f("seed", c.seed);
+  f("arrived", c.arrived);
+  f("jammed", c.jammed);
+  f("steady", c.steady);
+  f("wave_speed_m_s", c.wave_speed_m_s);
+  f("arrival_time_s", c.arrival_time_s);
+  f("travel_distance_m", c.travel_distance_m);
+  f("pressure_before_pa", c.pressure_before_pa);
+  f("pressure_rise_pa", c.pressure_rise_pa);
+  f("dissipated_fraction", c.dissipated_fraction);
+  f("energy_budget_error", c.energy_budget_error);
+  f("kick_energy_j", c.kick_energy_j);
+  f("bulk_density_kg_m3", c.bulk_density_kg_m3);
+  f("coordination", c.coordination);
+  f("wall_time_s", c.wall_time_s);
+  f("settle_diagnosis", c.settle_diagnosis);
+  f("kinetic_energy_at_kick_j", c.kinetic_energy_at_kick_j);
+  f("unbalanced_force_ratio", c.unbalanced_force_ratio);
+  f("pressure_rise_stderr_pa", c.pressure_rise_stderr_pa);
+  f("mean_pressure_rise_pa", c.mean_pressure_rise_pa);
+  f("mean_pressure_rise_stderr_pa", c.mean_pressure_rise_stderr_pa);
+  f("bottom_arrival_extrapolated", c.bottom_arrival_extrapolated);
+  f("pulse_duration_s", c.pulse_duration_s);
+  f("pulse_duration_stderr_s", c.pulse_duration_stderr_s);
+  f("pulse_length_m", c.pulse_length_m);
+  if constexpr (std::is_const_v<Stored>)
+    f("overburden_work_fraction", LaterConst{c.overburden_work_fraction});
+  else
+    f("overburden_work_fraction", Later{c.overburden_work_fraction});
+  f("settle_steps", c.settle_steps);
+  f("wave_steps", c.wave_steps);
+  f("grains", c.grains);
+  f("settle_wall_time_s", c.settle_wall_time_s);
+  f("slice_depth_m", c.slice_depth_m);
+  f("slice_peak_energy_j", c.slice_peak_energy_j);
+  f("slice_arrival_time_s", c.slice_arrival_time_s);
+  f("slice_dissipated_fraction", c.slice_dissipated_fraction);
+  f("slice_pulse_duration_s", c.slice_pulse_duration_s);
+  f("time_s", s.time_s);
+  f("container_vertical_stress_pa", s.container_vertical_stress_pa);
+}
+
+}  // namespace
+
 void write_stored_case(io::H5Group& g, const StoredCase& s) {
-  const CaseResult& c = s.result;
-  g.attribute("id", s.id);
-  g.attribute("packing", c.packing);
-  g.attribute("overburden_pa", c.overburden_pa);
-  g.attribute("kick_speed_m_s", c.kick_speed_m_s);
-  g.attribute("kick_label", c.kick_label);
-  g.attribute("tensile_strength_pa", c.tensile_strength_pa);
-  g.attribute("seed", static_cast<std::int64_t>(c.seed));
-  g.attribute("arrived", static_cast<std::int64_t>(c.arrived));
-  g.attribute("jammed", static_cast<std::int64_t>(c.jammed));
-  if (c.steady) g.attribute("steady", static_cast<std::int64_t>(*c.steady));
-  g.attribute("wave_speed_m_s", c.wave_speed_m_s);
-  g.attribute("arrival_time_s", c.arrival_time_s);
-  g.attribute("travel_distance_m", c.travel_distance_m);
-  g.attribute("pressure_before_pa", c.pressure_before_pa);
-  g.attribute("pressure_rise_pa", c.pressure_rise_pa);
-  g.attribute("dissipated_fraction", c.dissipated_fraction);
-  g.attribute("energy_budget_error", c.energy_budget_error);
-  g.attribute("kick_energy_j", c.kick_energy_j);
-  g.attribute("bulk_density_kg_m3", c.bulk_density_kg_m3);
-  g.attribute("coordination", c.coordination);
-  g.attribute("wall_time_s", c.wall_time_s);
-  g.attribute("settle_diagnosis", c.settle_diagnosis);
-  g.attribute("kinetic_energy_at_kick_j", c.kinetic_energy_at_kick_j);
-  g.attribute("unbalanced_force_ratio", c.unbalanced_force_ratio);
-  g.attribute("pressure_rise_stderr_pa", c.pressure_rise_stderr_pa);
-  g.attribute("mean_pressure_rise_pa", c.mean_pressure_rise_pa);
-  g.attribute("mean_pressure_rise_stderr_pa", c.mean_pressure_rise_stderr_pa);
-  g.attribute("bottom_arrival_extrapolated", static_cast<std::int64_t>(c.bottom_arrival_extrapolated));
-  g.attribute("pulse_duration_s", c.pulse_duration_s);
-  g.attribute("pulse_duration_stderr_s", c.pulse_duration_stderr_s);
-  g.attribute("pulse_length_m", c.pulse_length_m);
-  g.attribute("overburden_work_fraction", c.overburden_work_fraction);
-  g.attribute("settle_steps", static_cast<std::int64_t>(c.settle_steps));
-  g.attribute("wave_steps", static_cast<std::int64_t>(c.wave_steps));
-  g.attribute("grains", static_cast<std::int64_t>(c.grains));
-  g.attribute("settle_wall_time_s", c.settle_wall_time_s);
-  g.write("slice_depth_m", c.slice_depth_m);
-  g.write("slice_peak_energy_j", c.slice_peak_energy_j);
-  g.write("slice_arrival_time_s", c.slice_arrival_time_s);
-  g.write("slice_dissipated_fraction", c.slice_dissipated_fraction);
-  g.write("slice_pulse_duration_s", c.slice_pulse_duration_s);
-  g.write("time_s", s.time_s);
-  g.write("container_vertical_stress_pa", s.container_vertical_stress_pa);
+  case_fields(s, [&g](const char* name, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, std::vector<double>>)
+      g.write(name, v);
+    else if constexpr (std::is_same_v<T, std::optional<bool>>) {
+      if (v) g.attribute(name, static_cast<std::int64_t>(*v));  // absent: unknown
+    } else if constexpr (std::is_same_v<T, LaterConst>)
+      g.attribute(name, v.value);
+    else if constexpr (std::is_same_v<T, bool> || std::is_integral_v<T>)
+      g.attribute(name, static_cast<std::int64_t>(v));
+    else
+      g.attribute(name, v);  // double, string
+  });
 }
 
 StoredCase read_stored_case(const io::H5InGroup& g) {
   StoredCase s;
-  s.id = g.attribute_string("id");
-  CaseResult& c = s.result;
-  c.packing = g.attribute_string("packing");
-  c.overburden_pa = g.attribute_double("overburden_pa");
-  c.kick_speed_m_s = g.attribute_double("kick_speed_m_s");
-  c.kick_label = g.attribute_string("kick_label");
-  c.tensile_strength_pa = g.attribute_double("tensile_strength_pa");
-  c.seed = static_cast<std::uint64_t>(g.attribute_int("seed"));
-  c.arrived = g.attribute_int("arrived") != 0;
-  c.jammed = g.attribute_int("jammed") != 0;
-  if (g.has_attribute("steady")) c.steady = g.attribute_int("steady") != 0;
-  c.wave_speed_m_s = g.attribute_double("wave_speed_m_s");
-  c.arrival_time_s = g.attribute_double("arrival_time_s");
-  c.travel_distance_m = g.attribute_double("travel_distance_m");
-  c.pressure_before_pa = g.attribute_double("pressure_before_pa");
-  c.pressure_rise_pa = g.attribute_double("pressure_rise_pa");
-  c.dissipated_fraction = g.attribute_double("dissipated_fraction");
-  c.energy_budget_error = g.attribute_double("energy_budget_error");
-  c.kick_energy_j = g.attribute_double("kick_energy_j");
-  c.bulk_density_kg_m3 = g.attribute_double("bulk_density_kg_m3");
-  c.coordination = g.attribute_double("coordination");
-  c.wall_time_s = g.attribute_double("wall_time_s");
-  c.settle_diagnosis = g.attribute_string("settle_diagnosis");
-  c.kinetic_energy_at_kick_j = g.attribute_double("kinetic_energy_at_kick_j");
-  c.unbalanced_force_ratio = g.attribute_double("unbalanced_force_ratio");
-  c.pressure_rise_stderr_pa = g.attribute_double("pressure_rise_stderr_pa");
-  c.mean_pressure_rise_pa = g.attribute_double("mean_pressure_rise_pa");
-  c.mean_pressure_rise_stderr_pa = g.attribute_double("mean_pressure_rise_stderr_pa");
-  c.bottom_arrival_extrapolated = g.attribute_int("bottom_arrival_extrapolated") != 0;
-  c.pulse_duration_s = g.attribute_double("pulse_duration_s");
-  c.pulse_duration_stderr_s = g.attribute_double("pulse_duration_stderr_s");
-  c.pulse_length_m = g.attribute_double("pulse_length_m");
-  c.overburden_work_fraction = g.has_attribute("overburden_work_fraction")
-                                   ? g.attribute_double("overburden_work_fraction")
-                                   : std::numeric_limits<double>::quiet_NaN();
-  c.settle_steps = g.attribute_int("settle_steps");
-  c.wave_steps = g.attribute_int("wave_steps");
-  c.grains = g.attribute_int("grains");
-  c.settle_wall_time_s = g.attribute_double("settle_wall_time_s");
-  c.slice_depth_m = g.doubles("slice_depth_m");
-  c.slice_peak_energy_j = g.doubles("slice_peak_energy_j");
-  c.slice_arrival_time_s = g.doubles("slice_arrival_time_s");
-  c.slice_dissipated_fraction = g.doubles("slice_dissipated_fraction");
-  c.slice_pulse_duration_s = g.doubles("slice_pulse_duration_s");
-  s.time_s = g.doubles("time_s");
-  s.container_vertical_stress_pa = g.doubles("container_vertical_stress_pa");
+  case_fields(s, [&g](const char* name, auto&& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, std::vector<double>>)
+      v = g.doubles(name);
+    else if constexpr (std::is_same_v<T, std::optional<bool>>) {
+      if (g.has_attribute(name)) v = g.attribute_int(name) != 0;
+    } else if constexpr (std::is_same_v<T, Later>)
+      v.value = g.has_attribute(name) ? g.attribute_double(name) : std::numeric_limits<double>::quiet_NaN();
+    else if constexpr (std::is_same_v<T, bool>)
+      v = g.attribute_int(name) != 0;
+    else if constexpr (std::is_integral_v<T>)
+      v = static_cast<T>(g.attribute_int(name));
+    else if constexpr (std::is_same_v<T, std::string>)
+      v = g.attribute_string(name);
+    else
+      v = g.attribute_double(name);
+  });
   return s;
 }
 

@@ -119,18 +119,8 @@ MissionResult run_mission(const MissionInput& in, const LoadedCalibration& calib
   out.rows = p.rows(in.distances_m);
   out.curve = p.rows(log_samples(out.source.radius_m, out.reach_m, 160));
 
-  ThresholdInputs ti;
-  ti.escape_speed_m_s = body.escape_speed_m_s;
-  ti.effective_gravity_m_s2 = out.effective_gravity_m_s2;
-  ti.pulse_duration_s = out.source.pulse_duration_s;
-  ti.escape_speed = in.thresholds.escape_speed;
-  ti.grain_diameter_m = in.thresholds.grain_diameter_m;
-  ti.acceleration = in.thresholds.acceleration;
-  ti.boulder_sizes_m = in.thresholds.boulder_sizes_m;
-  ti.friction_coefficient = in.thresholds.friction_coefficient;
-  ti.displacement_m = in.thresholds.displacement_m;
-  ti.user_speeds_m_s = in.thresholds.user_speeds_m_s;
-  out.thresholds = build_thresholds(ti);
+  out.thresholds = build_thresholds(
+      in.thresholds, {body.escape_speed_m_s, out.effective_gravity_m_s2, out.source.pulse_duration_s});
   for (const Threshold& t : out.thresholds) out.threshold_results.push_back(evaluate_threshold(p, t));
   if (in.far_side_distance_m) out.far_side = evaluate_far_side(p, *in.far_side_distance_m, out.thresholds);
   out.extrapolation = extrapolation_notes(calibration.laws, L, p);

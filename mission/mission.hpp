@@ -15,16 +15,6 @@
 
 namespace regoseis::mission {
 
-struct ThresholdSpec {
-  bool escape_speed = true;                  // the body's escape speed
-  std::optional<double> grain_diameter_m;    // one-grain hop sqrt(2 g_eff d) [m]
-  bool acceleration = true;                  // peak ground acceleration against g_eff
-  std::vector<double> boulder_sizes_m;       // boulders lifted or slid by their own size [m] > 0
-  double friction_coefficient = 0.6;         // boulder on regolith [-]
-  std::optional<double> displacement_m;      // a slide one would see [m] > 0
-  std::vector<double> user_speeds_m_s;       // [m/s] > 0
-};
-
 /// What a mission observed, to hold the prediction against (docs/validation.md).
 struct Observation {
   enum class Compare { Threshold, CraterRadius, Regime, DecayExponent };

@@ -23,28 +23,28 @@ const char* threshold_kind_name(Threshold::Kind k) {
   return "";
 }
 
-std::vector<Threshold> build_thresholds(const ThresholdInputs& in) {
+std::vector<Threshold> build_thresholds(const ThresholdSpec& spec, const ThresholdSite& site) {
   std::vector<Threshold> out;
-  const double g = in.effective_gravity_m_s2, tau = in.pulse_duration_s, mu = in.friction_coefficient;
+  const double g = site.effective_gravity_m_s2, tau = site.pulse_duration_s, mu = spec.friction_coefficient;
   const bool gravity = std::isfinite(g) && g > 0;
   const bool pulse = std::isfinite(tau) && tau > 0;
   const std::string g_words = "g_eff = " + format_value(g) + " m/s^2";
   const std::string onset = pulse ? "" : " (no pulse duration: the acceleration onset is not checked)";
-  if (in.escape_speed)
-    out.push_back({Threshold::Kind::EscapeSpeed, in.escape_speed_m_s, "the escape speed", 0.0,
+  if (spec.escape_speed)
+    out.push_back({Threshold::Kind::EscapeSpeed, site.escape_speed_m_s, "the escape speed", 0.0,
                    "v_esc = sqrt(2 G M / R) (no spin)"});
-  if (in.grain_diameter_m && gravity) {
-    const double d = *in.grain_diameter_m;
+  if (spec.grain_diameter_m && gravity) {
+    const double d = *spec.grain_diameter_m;
     out.push_back({Threshold::Kind::GrainHop, std::sqrt(2 * g * d),
                    "the one-grain hop speed of " + format_value(d * 1e3) + " mm grains", d,
                    "sqrt(2 g_eff d): a grain thrown up rises by its own diameter; " + g_words});
   }
-  if (in.acceleration && gravity && pulse)
+  if (spec.acceleration && gravity && pulse)
     out.push_back({Threshold::Kind::Acceleration, g * tau / kPeakAccelerationFactor,
                    "the speed whose peak acceleration is g_eff", 0.0,
                    "k v / tau = g_eff with tau = " + format_value(tau) + " s: loose material leaves the ground; " +
                        g_words});
-  for (double size : in.boulder_sizes_m) {
+  for (double size : spec.boulder_sizes_m) {
     if (!gravity) break;
     const double lift = std::max(std::sqrt(2 * g * size), pulse ? g * tau / kPeakAccelerationFactor : 0.0);
     out.push_back({Threshold::Kind::BoulderLift, lift, "the speed that lifts a " + format_value(size) + " m boulder by its height",
@@ -54,13 +54,13 @@ std::vector<Threshold> build_thresholds(const ThresholdInputs& in) {
                    "the speed that slides a " + format_value(size) + " m boulder by its length", size,
                    "max(sqrt(2 mu g_eff D), mu g_eff tau / k), mu = " + format_value(mu) + onset + "; " + g_words});
   }
-  if (in.displacement_m && gravity) {
-    const double d = *in.displacement_m;
+  if (spec.displacement_m && gravity) {
+    const double d = *spec.displacement_m;
     const double slide = std::max(std::sqrt(2 * mu * g * d), pulse ? mu * g * tau / kPeakAccelerationFactor : 0.0);
     out.push_back({Threshold::Kind::Displacement, slide, "the speed that slides a boulder by " + format_value(d) + " m", d,
                    "max(sqrt(2 mu g_eff delta), mu g_eff tau / k), mu = " + format_value(mu) + onset + "; " + g_words});
   }
-  for (double v : in.user_speeds_m_s) out.push_back({Threshold::Kind::User, v, speed_words(v), 0.0, "stated"});
+  for (double v : spec.user_speeds_m_s) out.push_back({Threshold::Kind::User, v, speed_words(v), 0.0, "stated"});
   // Fastest first, so that the verdict reads outwards from the source.
   std::stable_sort(out.begin(), out.end(), [](const Threshold& a, const Threshold& b) { return a.speed_m_s > b.speed_m_s; });
   return out;

@@ -31,17 +31,22 @@ const char* threshold_kind_name(Threshold::Kind k);
 inline constexpr double kPeakAccelerationFactor = 1.0099397951045468;
 
 /// What the thresholds of a scenario are made from (mission/scenario.cpp).
-struct ThresholdInputs {
+/// Which thresholds a scenario asks for (its [thresholds] table).
+struct ThresholdSpec {
+  bool escape_speed = true;                  // the body's escape speed
+  std::optional<double> grain_diameter_m;    // one-grain hop sqrt(2 g_eff d) [m]
+  bool acceleration = true;                  // peak ground acceleration against g_eff
+  std::vector<double> boulder_sizes_m;       // boulders lifted or slid by their own size [m] > 0
+  double friction_coefficient = 0.6;         // boulder on regolith [-]
+  std::optional<double> displacement_m;      // a slide one would see [m] > 0
+  std::vector<double> user_speeds_m_s;       // [m/s] > 0
+};
+
+/// The site the thresholds are set for: the body, the spin and the source.
+struct ThresholdSite {
   double escape_speed_m_s = 0;         // the body's (no spin) [m/s]
   double effective_gravity_m_s2 = 0;   // g_eff at the site [m/s^2]
   double pulse_duration_s = 0;         // tau of the source's pulse [s]; NaN: no acceleration criteria
-  bool escape_speed = true;
-  std::optional<double> grain_diameter_m;
-  bool acceleration = true;
-  std::vector<double> boulder_sizes_m;
-  double friction_coefficient = 0.6;   // boulder on the regolith [-]
-  std::optional<double> displacement_m;
-  std::vector<double> user_speeds_m_s;
 };
 
 /// The thresholds, fastest first:
@@ -55,7 +60,7 @@ struct ThresholdInputs {
 ///  - it slides by the stated displacement: the same with D = displacement_m;
 ///  - the user's speeds.
 /// A non-positive g_eff (the spin outruns gravity) gives no gravity-based threshold.
-std::vector<Threshold> build_thresholds(const ThresholdInputs& in);
+std::vector<Threshold> build_thresholds(const ThresholdSpec& spec, const ThresholdSite& site);
 
 /// The crossing of one threshold, for the central curve and both band edges.
 struct ThresholdResult {

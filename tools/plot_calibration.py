@@ -294,61 +294,75 @@ def chosen_cases(p, cases, labels, pressure, series):
     return out
 
 
-def figure_carried(packings, cases, pressure, path):
-    """The study's attenuation: E_wave(z) / E_kick = 1 - D(z) against depth, with a^z."""
+def depth_figure(packings, cases, pressure, path, series, ylabel, title, points, fitted):
+    """Per packing, a panel of each kick's slices against depth below the kick,
+    with the law fitted to that case: `points(c)` gives (z, y) with a mask of the
+    usable slices; `fitted(p, r, z)` the legend text, and the law's depths and
+    values to draw (None when it was not fitted)."""
     labels = kick_order(packings)
     col = colours(labels)
     fig, axes = plt.subplots(1, len(packings), figsize=(5.5 * len(packings), 4.5), squeeze=False)
     for ax, p in zip(axes[0], packings):
-        for label, (r, c) in chosen_cases(p, cases, labels, pressure, "slice_dissipated_fraction").items():
-            z = np.asarray(c["slice_depth_m"])
-            carried = 1.0 - np.asarray(c["slice_dissipated_fraction"])
-            ok = np.isfinite(carried) & (carried > 0) & (z > 0)
-            a, sa = p["case_a"][r] if len(p["case_a"]) > r else (math.nan, math.nan)
-            text_a = "a = %.3g $\\pm$ %.2g /m" % (a, sa) if finite(a, sa) else "a not fitted"
-            ax.plot(z[ok], carried[ok], "o", ms=4, color=col[label],
+        for label, (r, c) in chosen_cases(p, cases, labels, pressure, series).items():
+            z, y, ok = points(c)
+            text_a, curve = fitted(p, r, z[ok])
+            ax.plot(z[ok], y[ok], "o", ms=4, color=col[label],
                     label="%s m/s, P = %g Pa: %s" % (label, c["overburden_pa"], text_a))
-            if finite(a) and a > 0 and ok.any():
-                zz = np.linspace(0, z[ok].max(), 30)
-                ax.plot(zz, a ** zz, "-", color=col[label], lw=1.2)
+            if curve is not None:
+                ax.plot(curve[0], curve[1], "-", color=col[label], lw=1.2)
         ax.set_yscale("log")
         ax.set_xlabel("depth below the kick z [m]")
-        ax.set_ylabel("energy the wave carries, E$_{wave}$ / E$_{kick}$")
-        ax.set_title("%s: the study's a, E$_{wave}$ / E$_{kick}$ = a$^z$" % p["name"], fontsize=8)
+        ax.set_ylabel(ylabel)
+        ax.set_title(title % p["name"], fontsize=8)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=6)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
+
+
+def per_case(values, r):
+    """The fit of case row r, or NaNs where the file has none."""
+    return values[r] if len(values) > r else (math.nan, math.nan)
+
+
+def figure_carried(packings, cases, pressure, path):
+    """The study's attenuation: E_wave(z) / E_kick = 1 - D(z) against depth, with a^z."""
+    def points(c):
+        z = np.asarray(c["slice_depth_m"])
+        carried = 1.0 - np.asarray(c["slice_dissipated_fraction"])
+        return z, carried, np.isfinite(carried) & (carried > 0) & (z > 0)
+
+    def fitted(p, r, z):
+        a, sa = per_case(p["case_a"], r)
+        text_a = "a = %.3g $\\pm$ %.2g /m" % (a, sa) if finite(a, sa) else "a not fitted"
+        if not (finite(a) and a > 0 and len(z)):
+            return text_a, None
+        zz = np.linspace(0, z.max(), 30)
+        return text_a, (zz, a ** zz)
+
+    depth_figure(packings, cases, pressure, path, "slice_dissipated_fraction",
+                 "energy the wave carries, E$_{wave}$ / E$_{kick}$",
+                 "%s: the study's a, E$_{wave}$ / E$_{kick}$ = a$^z$", points, fitted)
 
 
 def figure_energy(packings, cases, pressure, path):
     """The peak-motion attenuation: each slice's peak energy against depth, E0 a_peak^z."""
-    labels = kick_order(packings)
-    col = colours(labels)
-    fig, axes = plt.subplots(1, len(packings), figsize=(5.5 * len(packings), 4.5), squeeze=False)
-    for ax, p in zip(axes[0], packings):
-        for label, (r, c) in chosen_cases(p, cases, labels, pressure, "slice_peak_energy_j").items():
-            z = np.asarray(c["slice_depth_m"])
-            e = np.asarray(c["slice_peak_energy_j"])
-            ok = np.isfinite(e) & (e > 0)
-            a, sa = p["case_peak_a"][r] if len(p["case_peak_a"]) > r else (math.nan, math.nan)
-            ln_e0 = p["case_ln_e0"][r] if len(p["case_ln_e0"]) > r else math.nan
-            text_a = "a$_{peak}$ = %.3g $\\pm$ %.2g /m" % (a, sa) if finite(a, sa) else "a$_{peak}$ not fitted"
-            ax.plot(z[ok], e[ok], "o", ms=4, color=col[label],
-                    label="%s m/s, P = %g Pa: %s" % (label, c["overburden_pa"], text_a))
-            if finite(a, ln_e0) and a > 0 and ok.any():
-                zz = np.linspace(z[ok].min(), z[ok].max(), 30)
-                ax.plot(zz, np.exp(ln_e0) * a ** zz, "-", color=col[label], lw=1.2)
-        ax.set_yscale("log")
-        ax.set_xlabel("depth below the kick z [m]")
-        ax.set_ylabel("slice peak kinetic energy [J]")
-        ax.set_title("%s: peak-motion attenuation E$_{peak}$ = E$_0$ a$_{peak}^z$" % p["name"], fontsize=8)
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=6)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    def points(c):
+        e = np.asarray(c["slice_peak_energy_j"])
+        return np.asarray(c["slice_depth_m"]), e, np.isfinite(e) & (e > 0)
+
+    def fitted(p, r, z):
+        a, sa = per_case(p["case_peak_a"], r)
+        ln_e0 = p["case_ln_e0"][r] if len(p["case_ln_e0"]) > r else math.nan
+        text_a = "a$_{peak}$ = %.3g $\\pm$ %.2g /m" % (a, sa) if finite(a, sa) else "a$_{peak}$ not fitted"
+        if not (finite(a, ln_e0) and a > 0 and len(z)):
+            return text_a, None
+        zz = np.linspace(z.min(), z.max(), 30)
+        return text_a, (zz, np.exp(ln_e0) * a ** zz)
+
+    depth_figure(packings, cases, pressure, path, "slice_peak_energy_j", "slice peak kinetic energy [J]",
+                 "%s: peak-motion attenuation E$_{peak}$ = E$_0$ a$_{peak}^z$", points, fitted)
 
 
 def main():

@@ -150,15 +150,13 @@ TEST(SeismicSource, GaussianPulseConstantsAreTheirIntegrals) {
 }
 
 TEST(Thresholds, BoulderAndAccelerationSpeedsFollowTheirCriteria) {
-  ThresholdInputs in;
-  in.escape_speed_m_s = 0.37;
-  in.effective_gravity_m_s2 = 1.27e-4;
-  in.pulse_duration_s = 0.07;
+  ThresholdSpec in;
+  ThresholdSite site{0.37, 1.27e-4, 0.07};
   in.grain_diameter_m = 0.025;
   in.boulder_sizes_m = {0.3};
   in.friction_coefficient = 0.6;
   in.displacement_m = 0.01;
-  const std::vector<Threshold> t = build_thresholds(in);
+  const std::vector<Threshold> t = build_thresholds(in, site);
   const auto speed = [&](Threshold::Kind k) {
     for (const Threshold& x : t)
       if (x.kind == k) return x.speed_m_s;
@@ -173,8 +171,8 @@ TEST(Thresholds, BoulderAndAccelerationSpeedsFollowTheirCriteria) {
   EXPECT_NEAR(speed(Threshold::Kind::Displacement), std::sqrt(2 * 0.6 * g * 0.01), 1e-15);
   for (std::size_t k = 1; k < t.size(); ++k) EXPECT_GE(t[k - 1].speed_m_s, t[k].speed_m_s) << "fastest first";
   // A spin that outruns gravity leaves no gravity-based threshold.
-  in.effective_gravity_m_s2 = -1e-6;
-  for (const Threshold& x : build_thresholds(in)) EXPECT_EQ(x.kind, Threshold::Kind::EscapeSpeed);
+  site.effective_gravity_m_s2 = -1e-6;
+  for (const Threshold& x : build_thresholds(in, site)) EXPECT_EQ(x.kind, Threshold::Kind::EscapeSpeed);
 }
 
 TEST(Body, TheSpinReducesTheEffectiveGravityAtTheEquatorOnly) {
