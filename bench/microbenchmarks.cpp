@@ -13,6 +13,7 @@
 #include "dem_core/material.hpp"
 #include "dem_core/packing.hpp"
 #include "dem_core/simulation.hpp"
+#include "reference_simulation.hpp"
 #include "validation/reference_column.hpp"
 
 namespace {
@@ -20,12 +21,7 @@ namespace {
 using namespace regoseis;
 
 dem::Simulation& reference_simulation() {
-  static dem::Simulation sim = [] {
-    const auto c = validation::reference_column();
-    dem::Simulation s(c.settings, c.grains);
-    s.run(100);
-    return s;
-  }();
+  static dem::Simulation sim = bench::reference_after_warmup();
   return sim;
 }
 

@@ -16,6 +16,7 @@
 #include "dem_core/force_loop.hpp"
 #include "dem_core/probes/slice_energy.hpp"
 #include "dem_core/simulation.hpp"
+#include "reference_simulation.hpp"
 #include "validation/reference_column.hpp"
 
 namespace {
@@ -134,18 +135,11 @@ BENCHMARK(BM_GatherPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Uni
 
 // ------------------------------------------------------------- the phases
 
-dem::Simulation reference_after_warmup() {
-  const auto c = validation::reference_column();
-  dem::Simulation s(c.settings, c.grains);
-  s.run(100);
-  return s;
-}
-
 /// The pair phase alone (dem::pair_forces, the library's compiled kernel):
 /// every listed pair's contact, per pair.
 void BM_PairPhase(benchmark::State& state) {
   set_threads(state);
-  dem::Simulation sim = reference_after_warmup();
+  dem::Simulation sim = bench::reference_after_warmup();
   dem::SimulationState st = sim.state();
   const dem::Domain d = sim.domain();
   const dem::AnyKernel kernel = dem::select_kernel(sim.settings().contact);
@@ -164,7 +158,7 @@ BENCHMARK(BM_PairPhase)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit
 /// `regoseis bench`), per grain.
 void BM_SliceEnergyProbe(benchmark::State& state) {
   set_threads(state);
-  const dem::Simulation sim = reference_after_warmup();
+  const dem::Simulation sim = bench::reference_after_warmup();
   const dem::SliceEnergyProbe probe{validation::reference_column().slices};
   for (auto _ : state) benchmark::DoNotOptimize(probe.sample(sim.particles()));
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.particles().size()));

@@ -16,7 +16,7 @@
 
 #include "dem_core/force_loop.hpp"
 #include "dem_core/simulation.hpp"
-#include "validation/reference_column.hpp"
+#include "reference_simulation.hpp"
 
 namespace {
 
@@ -140,9 +140,7 @@ struct Case {
 };
 
 Case reference_case() {
-  const auto c = validation::reference_column();
-  dem::Simulation sim(c.settings, c.grains);
-  sim.run(100);
+  const dem::Simulation sim = bench::reference_after_warmup();
   Case k{sim, sim.state(), {}, std::get<Mindlin>(dem::select_kernel(sim.settings().contact))};
   dem::pack_kinematics(k.st.particles, sim.settings().time_step_s, k.ws);
   return k;
