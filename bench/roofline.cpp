@@ -4,7 +4,8 @@
 // project's own flags: -O3 -march=native -ffp-contract=off, so a multiply and
 // an add are two instructions, as in the pair loop), and the phases of a step
 // that the step's own benchmarks do not time alone: the pair phase and the
-// slice probe. Each on 1 and 2 threads.
+// slice probe; and what opening a team of threads costs against a barrier in
+// one. Each on 1 and 2 threads.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -132,6 +133,32 @@ void BM_GatherPeak(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * np * 20);
 }
 BENCHMARK(BM_GatherPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+/// What a team costs, the reason a step runs in one parallel region
+/// (docs/performance.md, "Threads"): opening and closing an empty region, and
+/// one barrier inside a region that stays open, each a thousand times an
+/// iteration (the reported time is a thousand of them).
+void BM_TeamOpenClose(benchmark::State& state) {
+  set_threads(state);
+  for (auto _ : state)
+    for (int k = 0; k < 1000; ++k) {
+#pragma omp parallel
+      benchmark::ClobberMemory();
+    }
+}
+BENCHMARK(BM_TeamOpenClose)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+void BM_TeamBarrier(benchmark::State& state) {
+  set_threads(state);
+  for (auto _ : state) {
+#pragma omp parallel
+    for (int k = 0; k < 1000; ++k) {
+#pragma omp barrier
+      benchmark::ClobberMemory();
+    }
+  }
+}
+BENCHMARK(BM_TeamBarrier)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 // ------------------------------------------------------------- the phases
 

@@ -122,14 +122,8 @@ void xsimd_pairs(const Mindlin& k, const dem::detail::PairStreams& s, double lx,
 
 dem::detail::PairStreams streams_of(const dem::ForceWorkspace& ws, const dem::NeighborList& nl, dem::ContactHistory& h,
                                     dem::ContactForces& out) {
-  const std::size_t np = nl.pairs();
-  for (auto* v : {&out.fx, &out.fy, &out.fz, &out.overlap, &out.tix, &out.tiy, &out.tiz, &out.tjx, &out.tjy, &out.tjz})
-    v->resize(np);
-  return {ws.kin.data(),     nl.row.data(),      nl.partner.data(),  nl.shift_x.data(), nl.shift_y.data(),
-          nl.k_n.data(),     nl.damp_base.data(), nl.coh_plateau.data(), nl.coh_inv_width.data(),
-          h.pairs.sx.data(), h.pairs.sy.data(),  h.pairs.sz.data(),  out.fx.data(),     out.fy.data(),
-          out.fz.data(),     out.overlap.data(), out.tix.data(),     out.tiy.data(),    out.tiz.data(),
-          out.tjx.data(),    out.tjy.data(),     out.tjz.data(),     nullptr,           nullptr};
+  dem::size_outputs<Mindlin>(nl, out);
+  return dem::detail::pair_streams(nl, h, out, ws.kin.data());
 }
 
 struct Case {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 #include "common/errors.hpp"
 #include "dem_core/force_loop.hpp"
@@ -179,10 +181,13 @@ double Simulation::evaluate_forces(double dt, double kick) {
   return sum.max_overlap;
 }
 
-void Simulation::step() {
-  const double dt = s_.time_step_s;
-  ParticleStore& p = st_.particles;
-  const auto n = static_cast<std::int32_t>(p.size());
+namespace {
+/// The opening half kick and the drift of block `b`, the displacement since
+/// the last build checked against half the skin, and the force loop's hot copy
+/// packed in the same pass (one sweep over memory). Returns 1 when a grain of
+/// the block has moved too far (or has no finite position), 0 otherwise.
+int kick_drift_pack(ParticleStore& p, const NeighborList& nl, double skin_m, double dt, GrainKinematics* kin,
+                    Block b) {
   double* __restrict x = p.x.data();
   double* __restrict y = p.y.data();
   double* __restrict z = p.z.data();
@@ -200,20 +205,14 @@ void Simulation::step() {
   const double* __restrict tz = p.tz.data();
   const double* __restrict im = p.inv_mass.data();
   const double* __restrict ii = p.inv_inertia.data();
-  const double h = 0.5 * dt;
-
-  // Kick and drift; check the displacement since the last build and pack the
-  // force loop's hot copy in the same pass (one sweep over memory).
-  workspace_.kin.resize(p.size());
-  GrainKinematics* __restrict kin = workspace_.kin.data();
-  const double* __restrict rx = st_.neighbors.ref_x.data();
-  const double* __restrict ry = st_.neighbors.ref_y.data();
-  const double* __restrict rz = st_.neighbors.ref_z.data();
-  const double limit2 = 0.25 * s_.neighbors.skin_m * s_.neighbors.skin_m;
-  const bool have_refs = st_.neighbors.ref_x.size() == p.size();
+  const double* __restrict rx = nl.ref_x.data();
+  const double* __restrict ry = nl.ref_y.data();
+  const double* __restrict rz = nl.ref_z.data();
+  GrainKinematics* __restrict out = kin;
+  const bool have_refs = nl.ref_x.size() == p.size();
+  const double limit2 = 0.25 * skin_m * skin_m, h = 0.5 * dt;
   int moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved) if (n >= kMinParallelItems)
-  for (std::int32_t i = 0; i < n; ++i) {
+  for (std::int32_t i = b.begin; i < b.end; ++i) {
     vx[i] += h * fx[i] * im[i];
     vy[i] += h * fy[i] * im[i];
     vz[i] += h * fz[i] * im[i];
@@ -227,9 +226,20 @@ void Simulation::step() {
       const double ex = x[i] - rx[i], ey = y[i] - ry[i], ez = z[i] - rz[i];
       moved |= !(ex * ex + ey * ey + ez * ez <= limit2);  // also true for NaN
     }
-    kin[i] = kinematics_of(p, static_cast<std::size_t>(i), dt);
+    out[i] = kinematics_of(p, static_cast<std::size_t>(i), dt);
   }
-  workspace_.packed = true;
+  return moved;
+}
+}  // namespace
+
+void Simulation::step() {
+  const double dt = s_.time_step_s;
+  ParticleStore& p = st_.particles;
+  const auto n = static_cast<std::int32_t>(p.size());
+  const double h = 0.5 * dt;
+
+  // The top wall's drift: it depends on no grain, so the team below knows
+  // before the grains move whether the wall has gone past its skin.
   TopWall& top = st_.top;
   const double g_before = top.grain_force_n;
   if (top.mode == TopWallMode::piston) {
@@ -242,15 +252,49 @@ void Simulation::step() {
     top.v_predicted = top.v;
   }
   domain_.top = top;
-
   const bool wall_moved =
       domain_.has_top() && !(std::fabs(top.z - st_.neighbors.ref_top_z) <= 0.5 * s_.neighbors.skin_m);
-  if (moved || !have_refs || wall_moved) {
+
+  // One team for the step (force_phases): each thread kicks and drifts its
+  // block of grains, checks their displacement since the last build and packs
+  // the force loop's hot copy in the same pass (one sweep over memory); after a
+  // barrier, the forces and the closing half kick, unless a grain has moved
+  // past the skin and the list must be rebuilt first (serially, below).
+  workspace_.kin.resize(p.size());
+  GrainKinematics* kin = workspace_.kin.data();
+  const bool have_refs = st_.neighbors.ref_x.size() == p.size();
+  const bool list_holds = have_refs && !wall_moved;  // so far: the grains' drift may still break it
+  int moved = 0;
+  OverlapMaxima maxima;
+  const ForceInputs in{dt, s_.gravity, s_.background_damping, h};
+  std::visit(
+      [&](const auto& k) {
+        using K = std::decay_t<decltype(k)>;
+        if (list_holds) size_outputs<K>(st_.neighbors, st_.forces);
+#pragma omp parallel if (worth_a_team(st_.neighbors.pairs()))
+        {
+          const int moved_here = kick_drift_pack(p, st_.neighbors, s_.neighbors.skin_m, dt, kin, block_of(n));
+          if (moved_here) {
+#pragma omp atomic update
+            moved |= moved_here;
+          }
+#pragma omp barrier
+          if (list_holds && !moved)
+            force_phases(k, p, st_.neighbors, st_.history, st_.forces, st_.ledger, domain_, in, kin, maxima);
+        }
+      },
+      kernel_);
+  double max_overlap = maxima.largest();
+  if (list_holds && !moved) {
+    domain_.top.grain_force_n = domain_.has_top() ? detail::top_wall_grain_force(st_.forces) : 0.0;
+    st_.top.grain_force_n = domain_.top.grain_force_n;
+    workspace_.packed = false;  // used: the next step's motion invalidates it
+  } else {
     rebuild_at(st_.step + 1);  // positions of the step being taken: errors name it
     pack_kinematics(p, dt, workspace_);  // the rebuild re-sorted the grains
+    // Forces, then the closing half kick of the grains (fused in the force loop).
+    max_overlap = evaluate_forces(dt, h);
   }
-  // Forces, then the closing half kick of the grains (fused in the force loop).
-  const double max_overlap = evaluate_forces(dt, h);
 
   // The top wall's closing half kick.
   if (top.mode == TopWallMode::piston) {

@@ -72,7 +72,7 @@ struct RumpfCohesion {
   }
   /// Attractive force magnitude at overlap xi [m] (0 when apart) [N].
   /// Branch-free (the ramp is a min).
-  static double evaluate(PairConstants c, double xi) { return c.plateau * std::min(1.0, xi * c.inv_width); }
+  [[gnu::always_inline]] static double evaluate(PairConstants c, double xi) { return c.plateau * std::min(1.0, xi * c.inv_width); }
   /// Potential energy of the attraction at overlap xi (negative) [J]: minus
   /// the integral of evaluate() from 0.
   static double energy(PairConstants c, double xi) {

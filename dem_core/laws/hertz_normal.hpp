@@ -61,7 +61,7 @@ struct HertzNormal {
   /// gamma_n = alpha sqrt(m* k_n) xi^(1/4), the clamp f_n = max(0, f_e -
   /// gamma_n u_n) (the dashpot never pulls) and the dashpot's power. Branch-free
   /// (the clamp is a max), so that the pair loop runs it in vector lanes.
-  NormalContact evaluate(PairConstants c, double xi, double u_n) const {
+  [[gnu::always_inline]] NormalContact evaluate(PairConstants c, double xi, double u_n) const {
     const double sq = std::sqrt(xi);
     const double fe = force(c.k_n, xi, sq);
     const double gamma = damping.coefficient(c.damp_base, sq);

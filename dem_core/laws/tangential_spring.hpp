@@ -36,7 +36,10 @@ struct TangentialContact {
 ///  - |f_t| > mu f_n: slip. f_t is scaled to mu f_n and s reset to the stretch
 ///    that gives that force, so the spring never stores more than the limit
 ///    (none with k_t = 0, which has no such stretch).
-inline TangentialContact coulomb_spring_step(Vec3 s, Vec3 n, Vec3 v_t, double k_t, double gamma_t, double limit,
+/// Always inlined, as every law's evaluate(): a call left in the pair loop
+/// runs it one pair at a time instead of in vector lanes, with the same
+/// numbers (docs/performance.md; tests/dem_core/pair_loop_inlined_test.sh).
+[[gnu::always_inline]] inline TangentialContact coulomb_spring_step(Vec3 s, Vec3 n, Vec3 v_t, double k_t, double gamma_t, double limit,
                                              double dt, bool touching) {
   const double sn = dot(s, n), s2 = norm2(s);
   const double turn = 1.0 + 0.5 * sn * sn / std::max(s2, 1e-300);
@@ -85,7 +88,8 @@ struct LinearTangentialSpring {
   }
   /// k_t [N/m] at any overlap.
   double stiffness(double /*k_n*/, double /*sqrt_xi*/) const { return k_t; }
-  TangentialContact evaluate(Vec3 s, Vec3 n, Vec3 v_t, double k_n, NormalContact c, double dt, bool touching) const {
+  [[gnu::always_inline]] TangentialContact evaluate(Vec3 s, Vec3 n, Vec3 v_t, double k_n, NormalContact c, double dt,
+                                                    bool touching) const {
     return coulomb_spring_step(s, n, v_t, stiffness(k_n, c.sqrt_overlap), damping_ratio * c.damping, mu * c.force,
                                dt, touching);
   }
@@ -112,7 +116,8 @@ struct MindlinTangentialSpring {
   }
   /// k_t = c k_n sqrt(xi) [N/m]; k_n the Hertz constant [N m^-3/2], sqrt_xi [m^1/2].
   double stiffness(double k_n, double sqrt_xi) const { return ratio * k_n * sqrt_xi; }
-  TangentialContact evaluate(Vec3 s, Vec3 n, Vec3 v_t, double k_n, NormalContact c, double dt, bool touching) const {
+  [[gnu::always_inline]] TangentialContact evaluate(Vec3 s, Vec3 n, Vec3 v_t, double k_n, NormalContact c, double dt,
+                                                    bool touching) const {
     return coulomb_spring_step(s, n, v_t, stiffness(k_n, c.sqrt_overlap), damping_ratio * c.damping, mu * c.force,
                                dt, touching);
   }

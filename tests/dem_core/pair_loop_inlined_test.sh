@@ -1,0 +1,19 @@
+#!/bin/sh
+# The pair loop runs in vector lanes only when every law it calls is inlined
+# into it: a call left in the loop runs the law one pair at a time, at nearly
+# twice the cost of a step, with the same numbers, so no physics test can see
+# it (docs/performance.md). This reads the optimised build's code: each of the
+# twelve kernels' pair loops may call OpenMP's thread queries (the orphaned
+# loop's static split) and nothing else.
+# Usage: pair_loop_inlined_test.sh <object or library with the kernels>
+set -eu
+lib=$1
+command -v objdump >/dev/null || { echo "objdump (binutils) not found: skipped"; exit 77; }
+objdump -d --no-show-raw-insn -C "$lib" | awk '
+  /^[0-9a-f]+ <.*>:$/ { fn = $0; inloop = (fn ~ /detail::pair_loop</); if (inloop) loops++; next }
+  inloop && /call/ && $NF !~ /omp_get_(thread_num|num_threads)/ { print "a call in a pair loop: " $NF " in " substr(fn, 1, 200); bad++ }
+  END {
+    if (loops != 12) { print "expected the twelve kernels pair loops, found " loops + 0; exit 1 }
+    if (bad) exit 1
+    print "the twelve kernels pair loops call no function of their own"
+  }'
