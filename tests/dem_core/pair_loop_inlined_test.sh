@@ -11,7 +11,10 @@ lib=$1
 command -v objdump >/dev/null || { echo "objdump (binutils) not found: skipped"; exit 77; }
 objdump -d --no-show-raw-insn -C "$lib" | awk '
   /^[0-9a-f]+ <.*>:$/ { fn = $0; inloop = (fn ~ /detail::pair_loop</); if (inloop) loops++; next }
-  inloop && /call/ && $NF !~ /omp_get_(thread_num|num_threads)/ { print "a call in a pair loop: " $NF " in " substr(fn, 1, 200); bad++ }
+  inloop && /call/ && $0 !~ /<omp_get_(thread_num|num_threads)@plt>/ {
+    callee = match($0, /<.*>/) ? substr($0, RSTART + 1, 120) : $0
+    print "a call in a pair loop: " callee "... in " substr(fn, 1, 200); bad++
+  }
   END {
     if (loops != 12) { print "expected the twelve kernels pair loops, found " loops + 0; exit 1 }
     if (bad) exit 1
