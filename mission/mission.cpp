@@ -149,13 +149,16 @@ MissionResult run_mission(const MissionInput& in, const LoadedCalibration& calib
     for (bool e : out.far_side->exceeds) any = any || e;
     s += "; far side " + distance_words(out.far_side->distance_m) + (any ? " reached" : " not reached");
   }
-  int agree = 0, compared = 0;
+  int agree = 0, central = 0, compared = 0;
   for (const ObservationResult& o : out.observations)
     if (o.comparable) {
       ++compared;
       agree += o.agrees;
+      central += o.central_agrees;
     }
-  if (compared > 0) s += "; observations: " + std::to_string(agree) + " of " + std::to_string(compared) + " agree";
+  if (compared > 0)
+    s += "; observations: " + std::to_string(agree) + " of " + std::to_string(compared) + " agree (" +
+         std::to_string(central) + " at the central estimate)";
   s += "; law: " + std::string(calibration.laws.round_law ? "study round law" : calibration.laws.source);
   if (calibration.fell_back_to_round_law) s += " (default: no shipped calibration yet)";
   out.summary = s;

@@ -43,7 +43,8 @@ struct ObservationResult {
   bool comparable = true;                 // false: the model makes no such prediction here
   std::array<double, 3> predicted_m{};    // by Band: a distance [m] or, for a decay, the exponent [-]
   std::string predicted;                  // in words
-  bool agrees = false;
+  bool agrees = false;                    // the band agrees (docs/validation.md, "Criteria")
+  bool central_agrees = false;            // the central estimate alone agrees, by the same rule
   std::string sentence;                   // for the verdict
 };
 

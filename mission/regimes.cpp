@@ -103,7 +103,7 @@ std::vector<ObservationResult> compare_observations(const std::vector<Observatio
     switch (o.compare) {
       case Observation::Compare::Regime:
         r.predicted = std::string("regime ") + regime_name(out.regime);
-        r.agrees = o.regime == regime_name(out.regime);
+        r.agrees = r.central_agrees = o.regime == regime_name(out.regime);
         break;
       case Observation::Compare::DecayExponent: {
         const double r1 = std::max(o.from_m, out.source.radius_m), r2 = o.to_m;
@@ -120,6 +120,7 @@ std::vector<ObservationResult> compare_observations(const std::vector<Observatio
         r.predicted = "a decay v ~ R^" + format_value(r.predicted_m[1]) + " from " + distance_words(r1) + " to " +
                       distance_words(r2) + " (band R^" + format_value(lo) + " to R^" + format_value(hi) + ")";
         r.agrees = o.exponent >= lo - kExponentTolerance && o.exponent <= hi + kExponentTolerance;
+        r.central_agrees = std::fabs(o.exponent - r.predicted_m[1]) <= kExponentTolerance;
         break;
       }
       case Observation::Compare::CraterRadius:
@@ -131,7 +132,7 @@ std::vector<ObservationResult> compare_observations(const std::vector<Observatio
         r.predicted_m.fill(out.source.crater->radius_m);
         r.predicted = "a crater radius of " + distance_words(out.source.crater->radius_m) + " (" +
                       out.source.crater->regime_words + ")";
-        r.agrees = within(o, out.source.crater->radius_m, out.source.crater->radius_m);
+        r.agrees = r.central_agrees = within(o, out.source.crater->radius_m, out.source.crater->radius_m);
         break;
       case Observation::Compare::Threshold: {
         const ThresholdResult* t = nullptr;
@@ -149,10 +150,15 @@ std::vector<ObservationResult> compare_observations(const std::vector<Observatio
         r.predicted = "above " + t->threshold.label + " out to " + distance_words(r.predicted_m[1]) + " (band " +
                       distance_words(lo) + " to " + distance_words(hi) + ")";
         r.agrees = within(o, lo, hi);
+        r.central_agrees = within(o, r.predicted_m[1], r.predicted_m[1]);
         break;
       }
     }
-    const std::string verdict = r.agrees ? "agrees" : "DISAGREES";
+    // A band as wide as the seismic efficiency's agrees with much; say when
+    // only its edge does.
+    const std::string verdict = !r.agrees         ? "DISAGREES"
+                                : r.central_agrees ? "agrees"
+                                                   : "agrees within the band only (the central estimate does not)";
     if (!r.comparable)
       r.sentence = observed + ": not comparable, " + r.predicted;
     else if (o.compare == Observation::Compare::Regime)

@@ -227,6 +227,7 @@ json::Value to_json(const MissionResult& r) {
       oj["predicted_distance_low_m"] = ob.comparable && distance ? json::Value(ob.predicted_m[0]) : json::Value();
       oj["predicted_distance_high_m"] = ob.comparable && distance ? json::Value(ob.predicted_m[2]) : json::Value();
       oj["agrees"] = ob.agrees;
+      oj["central_agrees"] = ob.central_agrees;
       oj["sentence"] = ob.sentence;
       obs.push_back(oj);
     }

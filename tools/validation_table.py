@@ -50,7 +50,9 @@ def predicted_words(o):
             cell += " (" + three(lo) + " to " + three(hi) + ")"
     else:
         cell = o["predicted"].replace("regime ", "")
-    return cell + (": yes" if o["agrees"] else ": **no**")
+    if not o["agrees"]:
+        return cell + ": **no**"
+    return cell + (": yes" if o["central_agrees"] else ": yes, by the band only")
 
 
 def summary_line(agreement):

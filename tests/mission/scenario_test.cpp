@@ -182,6 +182,32 @@ TEST(ShippedScenarios, RyuguSeismicSourceMovesBouldersBeyondTheRim) {
   EXPECT_NEAR(r.source.crater->radius_m, 7.25, 0.15 * 7.25) << "the crater-scaling law gives the SCI crater";
 }
 
+TEST(ShippedScenarios, RyuguVerdictSaysWhenOnlyTheBandReachesAnObservation) {
+  // The seismic efficiency's band (1e-8 to 1e-3) agrees with much: each
+  // extent is also held, by the same factor-1.5 rule, against the central
+  // estimate alone, and the sentence says when only the band agrees.
+  const MissionResult r = run_scenario(read_scenario(shipped("ryugu_sci.toml")), study());
+  int extents = 0;
+  for (const ObservationResult& o : r.observations) {
+    if (!o.comparable) continue;
+    EXPECT_TRUE(!o.central_agrees || o.agrees) << "the central estimate lies inside the band: " << o.sentence;
+    if (o.observation.compare == Observation::Compare::Threshold) {
+      ++extents;
+      const double x = o.observation.distance_m, c = o.predicted_m[1];
+      bool central = false;
+      switch (o.observation.bound) {
+        case Observation::Bound::About: central = x >= c / 1.5 && x <= 1.5 * c; break;
+        case Observation::Bound::AtMost: central = c <= 1.5 * x; break;
+        case Observation::Bound::AtLeast: central = c >= x / 1.5; break;
+      }
+      EXPECT_EQ(o.central_agrees, central) << o.sentence;
+    }
+    const bool band_only = o.sentence.find("within the band only") != std::string::npos;
+    EXPECT_EQ(band_only, o.agrees && !o.central_agrees) << o.sentence;
+  }
+  EXPECT_EQ(extents, 2) << "the boulders' slide and the grains' hop";
+}
+
 TEST(ShippedScenarios, DartIsOutsideTheSeismicRegimeAndSaysWhy) {
   // A crater comparable to the body: the verdict says outside, not a far-side speed.
   const MissionResult r = run_scenario(read_scenario(shipped("dimorphos_dart.toml")), study());
