@@ -29,7 +29,9 @@ TEST(ThreadBlocks, CoverEveryItemOnceInThreadOrder) {
       EXPECT_EQ(b.back().end, n) << threads << " threads, " << n << " items";
       for (int t = 0; t < threads; ++t) {
         EXPECT_LE(b[t].begin, b[t].end);
-        if (t > 0) EXPECT_EQ(b[t].begin, b[t - 1].end) << "thread " << t;
+        if (t > 0) {
+          EXPECT_EQ(b[t].begin, b[t - 1].end) << "thread " << t;
+        }
         const std::int32_t size = b[t].end - b[t].begin;
         EXPECT_TRUE(size == n / threads || size == n / threads + 1) << "thread " << t << " has " << size;
       }
