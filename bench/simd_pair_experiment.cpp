@@ -117,7 +117,10 @@ void xsimd_pairs(const Mindlin& k, const dem::detail::PairStreams& s, double lx,
     (-f.z).store_unaligned(s.fz + q);
     xi.store_unaligned(s.overlap + q);
   }
-  for (std::int32_t q = full; q < np; ++q) dem::detail::pair_contact(k, s, lx, ly, dt, q);
+  if (full == np) return;
+  dem::PairGeometry tail;
+  dem::gather_pair_geometry({s.kin, s.row, s.partner, s.shx, s.shy}, lx, ly, full, np - full, tail);
+  for (std::int32_t q = full; q < np; ++q) dem::detail::pair_contact(k, s, &tail, dt, q, q - full);
 }
 
 dem::detail::PairStreams streams_of(const dem::ForceWorkspace& ws, const dem::NeighborList& nl, dem::ContactHistory& h,

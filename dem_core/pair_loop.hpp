@@ -1,5 +1,6 @@
 // The pair loop: each listed pair's contact through the kernel's laws, one
-// independent evaluation per pair in vector lanes, stored per pair.
+// independent evaluation per pair in vector lanes, stored per pair. The loads
+// through the grains' indices come first, a block at a time (pair_geometry.hpp).
 #pragma once
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include "dem_core/contact_kernel.hpp"
 #include "dem_core/grain_kinematics.hpp"
 #include "dem_core/neighbor_list.hpp"
+#include "dem_core/pair_geometry.hpp"
 #include "dem_core/vec3.hpp"
 
 namespace regoseis::dem {
@@ -44,28 +46,22 @@ struct PairStreams {
   double* __restrict tangential_power;
 };
 
-/// Pair q's contact: its geometry, the kernel's laws and the stores; returns
-/// the overlap [m]. The pair loop's body is this one call. The laws return
-/// small structs, and a struct declared in the body of an `omp simd` loop
-/// becomes a per-lane array that the vectoriser cannot use (GCC 12: "not
-/// suitable for scatter store"; docs/performance.md): here, outside the loop's
-/// body and inlined into it after OpenMP lowering, they are plain values
-/// again. Written without branches (apart, sliding and the clamp are
-/// selections, inside the laws too), so that the loop runs in vector lanes. A
-/// pair apart produces zero force and clears its memory: a new contact starts
-/// a new spring.
+/// Pair q's contact, from its geometry in slot l of the block g: the kernel's
+/// laws and the stores; returns the overlap [m]. The laws' loop's body is this
+/// one call. The laws return small structs, and a struct declared in the body
+/// of an `omp simd` loop becomes a per-lane array that the vectoriser cannot
+/// use (GCC 12: "not suitable for scatter store"; docs/performance.md): here,
+/// outside the loop's body and inlined into it after OpenMP lowering, they are
+/// plain values again. Written without branches (apart, sliding and the clamp
+/// are selections, inside the laws too), so that the loop runs in vector
+/// lanes. A pair apart produces zero force and clears its memory: a new
+/// contact starts a new spring.
 template <class K>
-[[gnu::always_inline]] inline double pair_contact(const K k, const PairStreams s, double lx, double ly, double dt,
-                                                  std::int32_t q) {
-  const GrainKinematics& gi = s.kin[s.row[q]];
-  const GrainKinematics& gj = s.kin[s.partner[q]];
-  // Image first, then the difference: near the seam both terms are small,
-  // so wrapping a grain (x -> x - L, exact) leaves dx bit-identical.
-  const double dx = gi.x - (gj.x + s.shx[q] * lx);
-  const double dy = gi.y - (gj.y + s.shy[q] * ly);
-  const double dz = gi.z - gj.z;
+[[gnu::always_inline]] inline double pair_contact(const K k, const PairStreams s, const PairGeometry* __restrict g,
+                                                  double dt, std::int32_t q, std::int32_t l) {
+  const double dx = g->dx[l], dy = g->dy[l], dz = g->dz[l];
   const double r2 = dx * dx + dy * dy + dz * dz;
-  const double rsum = gi.radius + gj.radius;
+  const double rsum = g->ri[l] + g->rj[l];
   const bool touching = r2 < rsum * rsum;
   const double r = std::sqrt(r2);
   const double inv_r = 1.0 / r;
@@ -73,7 +69,7 @@ template <class K>
   const double xi = touching ? rsum - r : 0.0;
   // The dashpot and the spring act on the relative velocity now, predicted
   // to second order.
-  const Vec3 du{gi.ux - gj.ux, gi.uy - gj.uy, gi.uz - gj.uz};
+  const Vec3 du{g->dux[l], g->duy[l], g->duz[l]};
   const typename K::Normal::PairConstants law{s.k_n[q], s.damp_base[q]};
   const NormalContact fn = k.normal.evaluate(law, xi, dot(du, n));
   double fnet = fn.force;
@@ -81,9 +77,10 @@ template <class K>
   Vec3 f = fnet * n;
   if constexpr (K::kLedger) s.damping_power[q] = fn.damping_power;
   if constexpr (K::kFriction) {
-    const double ai = gi.radius - 0.5 * xi, aj = gj.radius - 0.5 * xi;  // centre to contact point
+    const double ai = g->ri[l] - 0.5 * xi, aj = g->rj[l] - 0.5 * xi;  // centre to contact point
     // Slip velocity of the contact points: translation minus (a_i w_i + a_j w_j) x n.
-    const Vec3 arm_spin{ai * gi.uwx + aj * gj.uwx, ai * gi.uwy + aj * gj.uwy, ai * gi.uwz + aj * gj.uwz};
+    const Vec3 arm_spin{ai * g->wix[l] + aj * g->wjx[l], ai * g->wiy[l] + aj * g->wjy[l],
+                        ai * g->wiz[l] + aj * g->wjz[l]};
     const Vec3 vc = du - cross(arm_spin, n);
     const Vec3 vt = vc - dot(vc, n) * n;
     const TangentialContact ft =
@@ -139,10 +136,12 @@ inline PairStreams pair_streams(const NeighborList& nl, ContactHistory& h, Conta
                      out.tangential_power.data()};
 }
 
-/// (1) The pairs, shared out among the team (an orphaned worksharing loop;
-/// all of them outside a team): one independent evaluation per pair
-/// (pair_contact), in vector lanes, four or eight pairs an instruction
-/// (docs/performance.md). Raises `max_xi` [m], shared by the team, to the
+/// (1) The pairs, in blocks of kPairBlock shared out among the team (an
+/// orphaned worksharing loop; all of them outside a team). Each block in two
+/// passes: its loads through the grains' indices (gather_pair_geometry, scalar
+/// loads), then one independent evaluation per pair (pair_contact) in vector
+/// lanes, eight pairs an instruction (docs/performance.md). A pair's numbers do
+/// not depend on its block or its lane. Raises `max_xi` [m], shared by the team, to the
 /// largest overlap, once the team has passed a barrier. The laws' constants
 /// come by value (registers in the loop).
 template <class K>
@@ -150,8 +149,20 @@ void pair_loop(const K& k, const PairStreams& streams, double lx, double ly, dou
                double& max_xi) {
   const K laws = k;
   const PairStreams s = streams;
-#pragma omp for simd schedule(static) reduction(max : max_xi) nowait
-  for (std::int32_t q = 0; q < npairs; ++q) max_xi = std::max(max_xi, pair_contact(laws, s, lx, ly, dt, q));
+  const PairIndices indices{s.kin, s.row, s.partner, s.shx, s.shy};
+  const std::int32_t nblocks = (npairs + kPairBlock - 1) / kPairBlock;
+#pragma omp for schedule(static) reduction(max : max_xi) nowait
+  for (std::int32_t b = 0; b < nblocks; ++b) {
+    const std::int32_t q0 = b * kPairBlock;
+    const std::int32_t m = std::min(kPairBlock, npairs - q0);
+    PairGeometry block;
+    gather_pair_geometry(indices, lx, ly, q0, m, block);
+    const PairGeometry* __restrict g = &block;
+    double block_max = 0.0;
+#pragma omp simd reduction(max : block_max)
+    for (std::int32_t l = 0; l < m; ++l) block_max = std::max(block_max, pair_contact(laws, s, g, dt, q0 + l, l));
+    max_xi = std::max(max_xi, block_max);
+  }
 }
 
 }  // namespace detail

@@ -1,0 +1,42 @@
+// The pair loop's loads through the grains' indices, one block of pairs at a
+// time: each pair's separation, radii, relative velocity and spins copied from
+// the grains' packed kinematics into contiguous arrays, which the laws then
+// read in vector lanes (pair_loop.hpp).
+#pragma once
+
+#include <cstdint>
+
+#include "dem_core/grain_kinematics.hpp"
+
+namespace regoseis::dem {
+
+/// Pairs a block holds: 14 arrays of 128 doubles, 14 KiB, within the first
+/// level cache between the two passes.
+inline constexpr std::int32_t kPairBlock = 128;
+
+/// A block of pairs' geometry, slot l for pair q0 + l.
+struct PairGeometry {
+  alignas(64) double dx[kPairBlock], dy[kPairBlock], dz[kPairBlock];  // x_i - (x_j + image) [m]
+  alignas(64) double ri[kPairBlock], rj[kPairBlock];                  // radii [m]
+  alignas(64) double dux[kPairBlock], duy[kPairBlock], duz[kPairBlock];  // u_i - u_j [m/s]
+  alignas(64) double wix[kPairBlock], wiy[kPairBlock], wiz[kPairBlock];  // spins [rad/s]
+  alignas(64) double wjx[kPairBlock], wjy[kPairBlock], wjz[kPairBlock];
+};
+
+/// The pairs' topology, as NeighborList holds it, and the grains' kinematics.
+struct PairIndices {
+  const GrainKinematics* __restrict kin;
+  const std::int32_t* __restrict row;
+  const std::int32_t* __restrict partner;
+  const std::int8_t* __restrict shx;  // image of the partner: x_j + shx lx
+  const std::int8_t* __restrict shy;
+};
+
+/// Fills slots [0, m) of `g` with pairs [q0, q0 + m), m <= kPairBlock, in a
+/// periodic cell lx by ly [m]. One pair at a time, with scalar loads: on
+/// the AVX-512 EPYC of docs/performance.md the same loop vectorised, its
+/// loads issued as gathers, made the pair phase about 1.3 times slower.
+void gather_pair_geometry(PairIndices pairs, double lx, double ly, std::int32_t q0, std::int32_t m,
+                          PairGeometry& g);
+
+}  // namespace regoseis::dem
