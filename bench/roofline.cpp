@@ -9,12 +9,14 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "dem_core/force_loop.hpp"
+#include "dem_core/pair_geometry.hpp"
 #include "dem_core/probes/slice_energy.hpp"
 #include "dem_core/simulation.hpp"
 #include "reference_simulation.hpp"
@@ -180,6 +182,36 @@ void BM_PairPhase(benchmark::State& state) {
   state.counters["contacts"] = static_cast<double>(st.neighbors.pairs());
 }
 BENCHMARK(BM_PairPhase)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+/// The pair phase's first pass alone: every block's loads through the grains'
+/// indices into contiguous arrays (dem::gather_pair_geometry), as the pair
+/// loop makes them. The pair phase less this is its laws' pass.
+void BM_PairGeometry(benchmark::State& state) {
+  set_threads(state);
+  const dem::Simulation sim = bench::reference_after_warmup();
+  const dem::NeighborList& nl = sim.neighbors();
+  const auto np = static_cast<std::int32_t>(nl.pairs());
+  dem::ForceWorkspace ws;
+  dem::pack_kinematics(sim.particles(), sim.settings().time_step_s, ws);
+  const dem::PairIndices pairs{ws.kin.data(), nl.row.data(), nl.partner.data(), nl.shift_x.data(),
+                               nl.shift_y.data()};
+  const std::int32_t nblocks = (np + dem::kPairBlock - 1) / dem::kPairBlock;
+  const double lx = sim.domain().lx, ly = sim.domain().ly;
+  for (auto _ : state) {
+#pragma omp parallel
+    {
+      dem::PairGeometry g;
+#pragma omp for schedule(static)
+      for (std::int32_t b = 0; b < nblocks; ++b) {
+        const std::int32_t q0 = b * dem::kPairBlock;
+        dem::gather_pair_geometry(pairs, lx, ly, q0, std::min(dem::kPairBlock, np - q0), g);
+        benchmark::DoNotOptimize(g);
+      }
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * np);
+}
+BENCHMARK(BM_PairGeometry)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 /// One sample of the slice energies (the wave run's probe, every 25 steps in
 /// `regoseis bench`), per grain.
