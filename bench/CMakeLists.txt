@@ -1,9 +1,6 @@
 # Google Benchmark microbenchmarks: build/release/bench/regoseis_microbench (the
 # step's phases on the reference column, and the roofline's ceilings).
-add_executable(regoseis_microbench microbenchmarks.cpp roofline.cpp roofline_scalar.cpp)
-# One ceiling is scalar loads through an index, as dem_core/pair_geometry.cpp makes them.
-set_source_files_properties(roofline_scalar.cpp PROPERTIES COMPILE_OPTIONS
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-tree-vectorize>)
+add_executable(regoseis_microbench microbenchmarks.cpp roofline.cpp)
 target_link_libraries(regoseis_microbench PRIVATE regoseis_validation benchmark::benchmark regoseis_options)
 # The SIMD decision's experiment (docs/performance.md, "Explicit vectors"):
 # the pair phase in xsimd's explicit batches against the library's loop.
