@@ -1,6 +1,5 @@
 #include "column/experiment.hpp"
 
-#include <filesystem>
 #include <optional>
 #include <utility>
 
@@ -15,8 +14,7 @@ bool Experiment::caches(const ColumnScene& scene) const {
 }
 
 bool Experiment::has_cached(const ColumnScene& scene, const std::string& history) const {
-  std::error_code ec;
-  return caches(scene) && std::filesystem::is_regular_file(cache_.path_for(packing_key(scene, history)), ec);
+  return caches(scene) && cache_.has(scene, history);
 }
 
 Packing Experiment::settle(const ColumnScene& scene, const Checkpoint* resume) const {

@@ -74,6 +74,11 @@ std::string default_cache_dir() {
 
 std::string PackingCache::path_for(const std::string& key) const { return (fs::path(dir_) / (key + ".h5")).string(); }
 
+bool PackingCache::has(const ColumnScene& scene, const std::string& history) const {
+  std::error_code ec;
+  return fs::is_regular_file(path_for(packing_key(scene, history)), ec);
+}
+
 std::optional<SettledColumn> PackingCache::load(const ColumnScene& scene, const std::string& history) const {
   const std::string path = path_for(packing_key(scene, history));
   std::error_code ec;

@@ -33,6 +33,8 @@ class PackingCache {
  public:
   explicit PackingCache(std::string dir) : dir_(std::move(dir)) {}
   std::string path_for(const std::string& key) const;
+  /// Whether a cache file for the scene exists (load still checks it).
+  bool has(const ColumnScene& scene, const std::string& history = "") const;
   /// The cached packing for the scene, if there is one (an unreadable or
   /// mismatching cache file is ignored, never trusted).
   std::optional<SettledColumn> load(const ColumnScene& scene, const std::string& history = "") const;

@@ -13,20 +13,24 @@ using namespace dem;
 
 namespace {
 
-// HDF5 datasets are double or int64; narrower integer arrays widen on the way out.
-template <class T>
-void put(io::H5Group& g, const std::string& name, const std::vector<T>& v) {
-  if constexpr (std::is_same_v<T, double>) {
+// HDF5 datasets are double or int64; narrower integer arrays widen on the way
+// out. The force loop's arrays (dem::PairArray) have their own allocator.
+template <class T, class A>
+void put(io::H5Group& g, const std::string& name, const std::vector<T, A>& v) {
+  if constexpr (std::is_same_v<std::vector<T, A>, std::vector<double>>) {
     g.write(name, v);
+  } else if constexpr (std::is_same_v<T, double>) {
+    g.write(name, std::vector<double>(v.begin(), v.end()));
   } else {
     g.write(name, std::vector<std::int64_t>(v.begin(), v.end()));
   }
 }
 
-template <class T>
-void get(const io::H5InGroup& g, const std::string& name, std::vector<T>& v) {
+template <class T, class A>
+void get(const io::H5InGroup& g, const std::string& name, std::vector<T, A>& v) {
   if constexpr (std::is_same_v<T, double>) {
-    v = g.doubles(name);
+    const std::vector<double> w = g.doubles(name);
+    v.assign(w.begin(), w.end());
   } else {
     const auto w = g.integers(name);
     v.assign(w.begin(), w.end());

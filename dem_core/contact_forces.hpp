@@ -6,6 +6,8 @@
 #include <array>
 #include <vector>
 
+#include "dem_core/staggered_allocator.hpp"
+
 namespace regoseis::dem {
 
 struct WallForces {  // aligned with NeighborList::{bottom,top}_candidates
@@ -16,11 +18,11 @@ struct WallForces {  // aligned with NeighborList::{bottom,top}_candidates
 };
 
 struct ContactForces {
-  std::vector<double> fx, fy, fz;     // force on partner j of pair q [N]; row grain i gets minus this
-  std::vector<double> tix, tiy, tiz;  // torque on i [N m] (frictional runs)
-  std::vector<double> tjx, tjy, tjz;  // torque on j [N m] (frictional runs)
-  std::vector<double> overlap;        // xi [m], 0 when apart
-  std::vector<double> damping_power, tangential_power;  // power on the pair now [W] (ledger runs)
+  PairArray fx, fy, fz;     // force on partner j of pair q [N]; row grain i gets minus this
+  PairArray tix, tiy, tiz;  // torque on i [N m] (frictional runs)
+  PairArray tjx, tjy, tjz;  // torque on j [N m] (frictional runs)
+  PairArray overlap;        // xi [m], 0 when apart
+  PairArray damping_power, tangential_power;  // power on the pair now [W] (ledger runs)
   std::array<WallForces, 2> walls;
 };
 

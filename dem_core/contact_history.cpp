@@ -18,7 +18,7 @@ bool ContactMemory::active(std::size_t k) const {
 
 void ContactHistory::permute_grains(const std::vector<std::int32_t>& order) {
   for (auto& w : walls) {
-    w.for_each_array([&order](std::vector<double>& a) {
+    w.for_each_array([&order](PairArray& a) {
       if (a.empty()) return;
       const auto copy = a;
       for (std::size_t k = 0; k < order.size(); ++k) a[k] = copy[order[k]];

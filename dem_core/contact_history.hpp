@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem_core/neighbor_list.hpp"
+#include "dem_core/staggered_allocator.hpp"
 #include "dem_core/particles.hpp"
 
 namespace regoseis::dem {
@@ -17,7 +18,7 @@ namespace regoseis::dem {
 /// displacement of grain i relative to its partner since the contact began [m]
 /// (frictional runs; empty otherwise).
 struct ContactMemory {
-  std::vector<double> sx, sy, sz;
+  PairArray sx, sy, sz;
 
   void resize(std::size_t n, bool friction);
   std::size_t size() const { return sx.size(); }

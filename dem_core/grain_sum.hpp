@@ -15,6 +15,8 @@
 
 namespace regoseis::dem {
 
+/// What a force evaluation needs beyond the grains and their contacts: the
+/// step, the body forces and the closing kick (Simulation::step fills it).
 struct ForceInputs {
   double dt = 0;                   // step [s]; springs advance by v_t dt
   Vec3 gravity;                    // [m/s^2]

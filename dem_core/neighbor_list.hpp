@@ -9,6 +9,7 @@
 
 #include "dem_core/box.hpp"
 #include "dem_core/particles.hpp"
+#include "dem_core/staggered_allocator.hpp"
 
 namespace regoseis::dem {
 
@@ -29,9 +30,9 @@ struct NeighborList {
   std::vector<std::int32_t> incoming;          // pair indices, grouped by j
   // The laws' per-pair constants, as their pair_constants() give them
   // (fill_pair_constants): the normal law's two, for Hertz + Tsuji
-  std::vector<double> k_n;        // (4/3) E* sqrt(R*) [N m^-3/2]
-  std::vector<double> damp_base;  // sqrt(m* k_n) [kg m^-1/4 s^-1]
-  std::vector<double> coh_plateau, coh_inv_width;  // the cohesion law's F_c [N] and 1/w [1/m] (cohesive runs)
+  PairArray k_n;        // (4/3) E* sqrt(R*) [N m^-3/2]
+  PairArray damp_base;  // sqrt(m* k_n) [kg m^-1/4 s^-1]
+  PairArray coh_plateau, coh_inv_width;  // the cohesion law's F_c [N] and 1/w [1/m] (cohesive runs)
   std::vector<std::int32_t> bottom_candidates, top_candidates;  // grains that may touch a wall
   std::vector<std::int32_t> bottom_slot, top_slot;  // per grain: index into the candidates, or -1
   std::vector<double> ref_x, ref_y, ref_z;  // positions at the build

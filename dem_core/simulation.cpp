@@ -100,14 +100,14 @@ void Simulation::resize_memory() {
   const std::size_t n = st_.particles.size();
   for (auto& w : st_.history.walls) {
     // Keep what exists (a model change keeps persisting contacts' springs).
-    auto fit = [](std::vector<double>& a, std::size_t size) { a.resize(size, 0.0); };
+    auto fit = [](PairArray& a, std::size_t size) { a.resize(size, 0.0); };
     fit(w.sx, friction ? n : 0);
     fit(w.sy, friction ? n : 0);
     fit(w.sz, friction ? n : 0);
   }
   ContactMemory& m = st_.history.pairs;
   const std::size_t np = st_.neighbors.pairs();
-  auto fit = [](std::vector<double>& a, std::size_t size) { a.resize(size, 0.0); };
+  auto fit = [](PairArray& a, std::size_t size) { a.resize(size, 0.0); };
   fit(m.sx, friction ? np : 0);
   fit(m.sy, friction ? np : 0);
   fit(m.sz, friction ? np : 0);
