@@ -11,4 +11,8 @@ if(xsimd_FOUND)
   target_include_directories(regoseis_simd_experiment SYSTEM PRIVATE
     $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
   target_link_libraries(regoseis_simd_experiment PRIVATE regoseis_validation benchmark::benchmark regoseis_options)
+  # GCC 12 warns inside its own AVX-512 square root (avx512fintrin.h's
+  # _mm512_undefined_pd, "may be used uninitialized"), a false positive that
+  # xsimd's sqrt inlines here.
+  target_compile_options(regoseis_simd_experiment PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
