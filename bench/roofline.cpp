@@ -1,8 +1,9 @@
 // The roofline's measurements (docs/performance.md, "Roofline"): what this
-// CPU allows (memory bandwidth at the pair phase's working set and beyond the
-// caches; vector multiply-add and square-root/divide throughput, with the
-// project's own flags: -O3 -march=native -ffp-contract=off, so a multiply and
-// an add are two instructions, as in the pair loop), and the phases of a step
+// CPU allows (memory bandwidth at the pair phase's working set, beyond the
+// caches, and in each core's own caches; vector multiply-add and
+// square-root/divide throughput, with the project's own flags: -O3
+// -march=native -ffp-contract=off, so a multiply and an add are two
+// instructions, as in the pair loop), and the phases of a step
 // that the step's own benchmarks do not time alone: the pair phase and the
 // slice probe; and what opening a team of threads costs against a barrier in
 // one. Each on 1 and 2 threads.
@@ -52,6 +53,45 @@ void BM_Triad(benchmark::State& state) {
 }
 BENCHMARK(BM_Triad)
     ->ArgsProduct({{1, 2}, {4096, 512 * 1024}})
+    ->ArgNames({"threads", "KiB"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+
+/// The same triad on each core's own arrays of `range(1)` KiB, passed over
+/// many times inside one parallel region (no team to open, no data shared):
+/// whether two threads get twice one core's cache bandwidth. 384 KiB stays in
+/// a core's second-level cache on the host of docs/performance.md; 3 MiB a
+/// thread goes to the shared third level.
+void BM_CoreTriad(benchmark::State& state) {
+  set_threads(state);
+  const int threads = static_cast<int>(state.range(0));
+  const auto n = static_cast<std::int64_t>(state.range(1)) * 1024 / 24;
+  const std::int64_t rounds = std::max<std::int64_t>(1, (std::int64_t{64} << 20) / (n * 24));
+  std::vector<std::vector<double>> arrays(3 * threads);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();  // each thread touches its own arrays first
+    arrays[3 * t].assign(n, 0.0), arrays[3 * t + 1].assign(n, 1.0), arrays[3 * t + 2].assign(n, 2.0);
+  }
+  for (auto _ : state) {
+#pragma omp parallel num_threads(threads)
+    {
+      const int t = omp_get_thread_num();
+      double* __restrict pa = arrays[3 * t].data();
+      const double* __restrict pb = arrays[3 * t + 1].data();
+      const double* __restrict pc = arrays[3 * t + 2].data();
+      for (std::int64_t r = 0; r < rounds; ++r) {
+#pragma omp simd
+        for (std::int64_t i = 0; i < n; ++i) pa[i] = pb[i] + 0.5 * pc[i];
+        benchmark::DoNotOptimize(pa);
+        benchmark::ClobberMemory();
+      }
+    }
+  }
+  state.SetBytesProcessed(state.iterations() * threads * rounds * n * 24);
+}
+BENCHMARK(BM_CoreTriad)
+    ->ArgsProduct({{1, 2}, {384, 3072}})
     ->ArgNames({"threads", "KiB"})
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
@@ -135,6 +175,50 @@ void BM_GatherPeak(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * np * 20);
 }
 BENCHMARK(BM_GatherPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+/// A sweep like the drift's over the reference column's grains: 10 arrays of
+/// 3600 doubles updated in place from 10 others, each thread its static half,
+/// its slowest thread timed (manual time) after the team has written 4 MiB of
+/// other data,
+/// as a step's pair phase does between two drifts. Against BM_CoreTriad it
+/// shows what two threads get from data the other phases have pushed out of
+/// the cores' own caches (docs/performance.md, "Threads"); range(1) = 0 leaves
+/// the 4 MiB out.
+void BM_SweepAfterOtherData(benchmark::State& state) {
+  set_threads(state);
+  const int threads = static_cast<int>(state.range(0));
+  constexpr int kGrains = 3600, kArrays = 10;
+  std::vector<std::vector<double>> a(kArrays, std::vector<double>(kGrains, 1.0)),
+      b(kArrays, std::vector<double>(kGrains, 2.0));
+  std::vector<double> other(state.range(1) != 0 ? (std::size_t{4} << 20) / sizeof(double) : 0, 1.0);
+  const auto n_other = static_cast<std::int64_t>(other.size());
+  for (auto _ : state) {
+#pragma omp parallel for simd num_threads(threads) schedule(static)
+    for (std::int64_t i = 0; i < n_other; ++i) other[i] += 1e-9;
+    double slowest = 0;  // the slowest thread's sweep, the team's opening left out
+#pragma omp parallel num_threads(threads) reduction(max : slowest)
+    {
+      const double t0 = omp_get_wtime();
+      const int t = omp_get_thread_num();
+      const int lo = kGrains * t / threads, hi = kGrains * (t + 1) / threads;
+      for (int k = 0; k < kArrays; ++k) {
+        double* __restrict pa = a[k].data();
+        const double* __restrict pb = b[k].data();
+#pragma omp simd
+        for (int i = lo; i < hi; ++i) pa[i] += 0.5 * pb[i];
+      }
+      slowest = omp_get_wtime() - t0;
+    }
+    state.SetIterationTime(slowest);
+  }
+  benchmark::DoNotOptimize(a[0].data());
+  state.SetBytesProcessed(state.iterations() * kArrays * kGrains * 24);
+}
+BENCHMARK(BM_SweepAfterOtherData)
+    ->ArgsProduct({{1, 2}, {1, 0}})
+    ->ArgNames({"threads", "other"})
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
 
 /// What a team costs, the reason a step runs in one parallel region
 /// (docs/performance.md, "Threads"): opening and closing an empty region, and
