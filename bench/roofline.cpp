@@ -176,14 +176,11 @@ void BM_GatherPeak(benchmark::State& state) {
 }
 BENCHMARK(BM_GatherPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
 
-/// A sweep like the drift's over the reference column's grains: 10 arrays of
-/// 3600 doubles updated in place from 10 others, each thread its static half,
-/// its slowest thread timed (manual time) after the team has written 4 MiB of
-/// other data,
-/// as a step's pair phase does between two drifts. Against BM_CoreTriad it
-/// shows what two threads get from data the other phases have pushed out of
-/// the cores' own caches (docs/performance.md, "Threads"); range(1) = 0 leaves
-/// the 4 MiB out.
+/// A sweep shaped like the drift's over the reference column's grains: one
+/// loop updating 10 arrays of 3600 doubles from 10 others (20 streams), each
+/// thread its static half, its slowest thread timed (manual time) after the
+/// team has written 4 MiB of other data, as the pair phase does between two
+/// drifts; range(1) = 0 leaves the 4 MiB out (docs/performance.md, "Threads").
 void BM_SweepAfterOtherData(benchmark::State& state) {
   set_threads(state);
   const int threads = static_cast<int>(state.range(0));
@@ -192,6 +189,9 @@ void BM_SweepAfterOtherData(benchmark::State& state) {
       b(kArrays, std::vector<double>(kGrains, 2.0));
   std::vector<double> other(state.range(1) != 0 ? (std::size_t{4} << 20) / sizeof(double) : 0, 1.0);
   const auto n_other = static_cast<std::int64_t>(other.size());
+  double* pa[kArrays];
+  const double* pb[kArrays];
+  for (int k = 0; k < kArrays; ++k) pa[k] = a[k].data(), pb[k] = b[k].data();
   for (auto _ : state) {
 #pragma omp parallel for simd num_threads(threads) schedule(static)
     for (std::int64_t i = 0; i < n_other; ++i) other[i] += 1e-9;
@@ -201,11 +201,31 @@ void BM_SweepAfterOtherData(benchmark::State& state) {
       const double t0 = omp_get_wtime();
       const int t = omp_get_thread_num();
       const int lo = kGrains * t / threads, hi = kGrains * (t + 1) / threads;
-      for (int k = 0; k < kArrays; ++k) {
-        double* __restrict pa = a[k].data();
-        const double* __restrict pb = b[k].data();
+      double* __restrict a0 = pa[0];
+      double* __restrict a1 = pa[1];
+      double* __restrict a2 = pa[2];
+      double* __restrict a3 = pa[3];
+      double* __restrict a4 = pa[4];
+      double* __restrict a5 = pa[5];
+      double* __restrict a6 = pa[6];
+      double* __restrict a7 = pa[7];
+      double* __restrict a8 = pa[8];
+      double* __restrict a9 = pa[9];
+      const double* __restrict b0 = pb[0];
+      const double* __restrict b1 = pb[1];
+      const double* __restrict b2 = pb[2];
+      const double* __restrict b3 = pb[3];
+      const double* __restrict b4 = pb[4];
+      const double* __restrict b5 = pb[5];
+      const double* __restrict b6 = pb[6];
+      const double* __restrict b7 = pb[7];
+      const double* __restrict b8 = pb[8];
+      const double* __restrict b9 = pb[9];
 #pragma omp simd
-        for (int i = lo; i < hi; ++i) pa[i] += 0.5 * pb[i];
+      for (int i = lo; i < hi; ++i) {
+        a0[i] += 0.5 * b0[i], a1[i] += 0.5 * b1[i], a2[i] += 0.5 * b2[i], a3[i] += 0.5 * b3[i];
+        a4[i] += 0.5 * b4[i], a5[i] += 0.5 * b5[i], a6[i] += 0.5 * b6[i], a7[i] += 0.5 * b7[i];
+        a8[i] += 0.5 * b8[i], a9[i] += 0.5 * b9[i];
       }
       slowest = omp_get_wtime() - t0;
     }
