@@ -119,7 +119,7 @@ void xsimd_pairs(const Mindlin& k, const dem::detail::PairStreams& s, double lx,
   }
   if (full == np) return;
   dem::PairGeometry tail;
-  dem::gather_pair_geometry({s.kin, s.row, s.partner, s.shx, s.shy}, lx, ly, full, np - full, tail);
+  dem::gather_pair_geometry(dem::detail::pair_indices(s), lx, ly, full, np - full, tail);
   for (std::int32_t q = full; q < np; ++q) dem::detail::pair_contact(k, s, &tail, dt, q, q - full);
 }
 

@@ -14,12 +14,12 @@ using namespace dem;
 namespace {
 
 // HDF5 datasets are double or int64; narrower integer arrays widen on the way
-// out. The force loop's arrays (dem::PairArray) have their own allocator.
+// out. Every array is copied (the force loop's, dem::PairArray, have their own
+// allocator): a state is written a few times a run (checkpoints, the packing
+// cache, the run file), where the copy costs nothing that matters.
 template <class T, class A>
 void put(io::H5Group& g, const std::string& name, const std::vector<T, A>& v) {
-  if constexpr (std::is_same_v<std::vector<T, A>, std::vector<double>>) {
-    g.write(name, v);
-  } else if constexpr (std::is_same_v<T, double>) {
+  if constexpr (std::is_same_v<T, double>) {
     g.write(name, std::vector<double>(v.begin(), v.end()));
   } else {
     g.write(name, std::vector<std::int64_t>(v.begin(), v.end()));

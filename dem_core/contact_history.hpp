@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "dem_core/neighbor_list.hpp"
-#include "dem_core/staggered_allocator.hpp"
 #include "dem_core/particles.hpp"
+#include "dem_core/staggered_allocator.hpp"
 
 namespace regoseis::dem {
 

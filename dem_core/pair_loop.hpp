@@ -136,6 +136,10 @@ inline PairStreams pair_streams(const NeighborList& nl, ContactHistory& h, Conta
                      out.tangential_power.data()};
 }
 
+/// The pairs' topology and kinematics, the block's first pass reads
+/// (gather_pair_geometry).
+inline PairIndices pair_indices(const PairStreams& s) { return PairIndices{s.kin, s.row, s.partner, s.shx, s.shy}; }
+
 /// (1) The pairs, in blocks of kPairBlock shared out among the team (an
 /// orphaned worksharing loop; all of them outside a team). Each block in two
 /// passes: its loads through the grains' indices (gather_pair_geometry, scalar
@@ -149,7 +153,7 @@ void pair_loop(const K& k, const PairStreams& streams, double lx, double ly, dou
                double& max_xi) {
   const K laws = k;
   const PairStreams s = streams;
-  const PairIndices indices{s.kin, s.row, s.partner, s.shx, s.shy};
+  const PairIndices indices = pair_indices(s);
   const std::int32_t nblocks = (npairs + kPairBlock - 1) / kPairBlock;
 #pragma omp for schedule(static) reduction(max : max_xi) nowait
   for (std::int32_t b = 0; b < nblocks; ++b) {

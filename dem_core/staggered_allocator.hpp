@@ -5,7 +5,7 @@
 // loop's twenty-odd arrays falls in one set of the first-level cache, whose
 // ways are fewer: the stores evict each other. On the EPYC of
 // docs/performance.md that made the energy ledger's step 1.2 to 1.6 times as
-// dear as a plain step; staggered, 1.0 to 1.1.
+// dear as a plain step; staggered, 1.05 to 1.1 (the figures are there).
 #pragma once
 
 #include <cstddef>
