@@ -176,6 +176,91 @@ void BM_GatherPeak(benchmark::State& state) {
 }
 BENCHMARK(BM_GatherPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
 
+/// The same records loaded whole: for each of the reference column's pairs,
+/// both grains' GrainKinematics as three rows of four doubles (the way the
+/// pair loop's first pass reads them, dem_core/pair_geometry.cpp), summed into
+/// four accumulators a thread so that nothing is dropped and nothing stored.
+/// Items are pairs.
+void BM_RecordLoadPeak(benchmark::State& state) {
+  typedef double Four __attribute__((vector_size(32)));
+  set_threads(state);
+  const dem::Simulation sim = bench::reference_after_warmup();
+  const dem::NeighborList& nl = sim.neighbors();
+  const auto np = static_cast<std::int32_t>(nl.pairs());
+  dem::ForceWorkspace ws;
+  dem::pack_kinematics(sim.particles(), sim.settings().time_step_s, ws);
+  const Four* __restrict rows = reinterpret_cast<const Four*>(ws.kin.data());
+  const std::int32_t* __restrict row = nl.row.data();
+  const std::int32_t* __restrict partner = nl.partner.data();
+  for (auto _ : state) {
+#pragma omp parallel
+    {
+      Four acc[4] = {};
+#pragma omp for schedule(static)
+      for (std::int32_t q = 0; q < np; ++q) {
+        const Four* a = rows + 3 * row[q];
+        const Four* b = rows + 3 * partner[q];
+        acc[q & 3] += ((a[0] + a[1]) + (a[2] + b[0])) + (b[1] + b[2]);
+      }
+      benchmark::DoNotOptimize(acc);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * np);
+}
+BENCHMARK(BM_RecordLoadPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+/// The pair phase's own streams, with no arithmetic to speak of: for each of
+/// the reference column's pairs, what the laws' pass reads (the two law
+/// constants and the spring, 40 bytes; the pair's indices and image, 10) and
+/// writes (the spring, the force, the overlap and both torques, 104 bytes), in
+/// the force loop's staggered per-pair arrays. The memory ceiling of that
+/// mix, stores outnumbering loads two to one, where the triad has one store
+/// to two loads. Bytes are the 154 a pair (stores' reads for ownership not
+/// counted, as the triad does).
+void BM_PairStreamPeak(benchmark::State& state) {
+  set_threads(state);
+  const dem::Simulation sim = bench::reference_after_warmup();
+  const dem::NeighborList& nl = sim.neighbors();
+  const auto np = static_cast<std::int32_t>(nl.pairs());
+  const auto n = static_cast<std::size_t>(np);
+  std::vector<dem::PairArray> in(5, dem::PairArray(n, 1.0)), out(10, dem::PairArray(n, 0.0));
+  const double* __restrict k = in[0].data();
+  const double* __restrict c = in[1].data();
+  double* __restrict sx = in[2].data();
+  double* __restrict sy = in[3].data();
+  double* __restrict sz = in[4].data();
+  double* __restrict o[10];
+  for (int a = 0; a < 10; ++a) o[a] = out[a].data();
+  double* __restrict o0 = o[0];
+  double* __restrict o1 = o[1];
+  double* __restrict o2 = o[2];
+  double* __restrict o3 = o[3];
+  double* __restrict o4 = o[4];
+  double* __restrict o5 = o[5];
+  double* __restrict o6 = o[6];
+  double* __restrict o7 = o[7];
+  double* __restrict o8 = o[8];
+  double* __restrict o9 = o[9];
+  const std::int32_t* __restrict row = nl.row.data();
+  const std::int32_t* __restrict partner = nl.partner.data();
+  const std::int8_t* __restrict shx = nl.shift_x.data();
+  const std::int8_t* __restrict shy = nl.shift_y.data();
+  for (auto _ : state) {
+#pragma omp parallel for simd schedule(static)
+    for (std::int32_t q = 0; q < np; ++q) {
+      const double t = static_cast<double>(row[q] + partner[q] + shx[q] + shy[q]);
+      const double a = k[q] + t, b = c[q];
+      sx[q] *= 0.5, sy[q] *= 0.5, sz[q] *= 0.5;
+      o0[q] = a, o1[q] = b, o2[q] = a + b, o3[q] = a - b, o4[q] = -a, o5[q] = -b, o6[q] = a * b;
+      o7[q] = 2 * a, o8[q] = 2 * b, o9[q] = b - a;
+    }
+    benchmark::DoNotOptimize(o0);
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(state.iterations() * np * 154);
+}
+BENCHMARK(BM_PairStreamPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
+
 /// A sweep shaped like the drift's over the reference column's grains: one
 /// loop updating 10 arrays of 3600 doubles from 10 others (20 streams), each
 /// thread its static half, its slowest thread timed (manual time) after the

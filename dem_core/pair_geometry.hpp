@@ -33,9 +33,12 @@ struct PairIndices {
 };
 
 /// Fills slots [0, m) of `g` with pairs [q0, q0 + m), m <= kPairBlock, in a
-/// periodic cell lx by ly [m]. One pair at a time, with scalar loads: on
-/// the AVX-512 EPYC of docs/performance.md the same loop vectorised, its
-/// loads issued as gathers, made the pair phase about 1.3 times slower.
+/// periodic cell lx by ly [m] (slots up to the next multiple of 4 are
+/// written too). Four pairs at a time: each grain's record loaded as three
+/// rows of four doubles and transposed in registers. On the AVX-512 EPYC of
+/// docs/performance.md that took this pass from 4.2 to 2.3 ns a pair against
+/// twenty scalar loads and fourteen scalar stores a pair, which were
+/// themselves faster than the vectoriser's gathers of the same loads.
 void gather_pair_geometry(PairIndices pairs, double lx, double ly, std::int32_t q0, std::int32_t m,
                           PairGeometry& g);
 

@@ -4,7 +4,7 @@
 # twice the cost of a step, with the same numbers, so no physics test can see
 # it (docs/performance.md). This reads the optimised build's code: each of the
 # twelve kernels' pair loops may call OpenMP's thread queries (the orphaned
-# loop's static split) and the block's scalar loads (gather_pair_geometry,
+# loop's static split) and the block's loads (gather_pair_geometry,
 # once a block of pairs, dem_core/pair_geometry.hpp), and nothing else.
 # Usage: pair_loop_inlined_test.sh <object or library with the kernels>
 set -eu
