@@ -143,11 +143,12 @@ inline PairIndices pair_indices(const PairStreams& s) { return PairIndices{s.kin
 /// (1) The pairs, in blocks of kPairBlock shared out among the team (an
 /// orphaned worksharing loop; all of them outside a team). Each block in two
 /// passes: its loads through the grains' indices (gather_pair_geometry, the
-/// grains' records transposed four pairs at a time), then one independent evaluation per pair (pair_contact) in vector
-/// lanes, eight pairs an instruction (docs/performance.md). A pair's numbers do
-/// not depend on its block or its lane. Raises `max_xi` [m], shared by the team, to the
-/// largest overlap, once the team has passed a barrier. The laws' constants
-/// come by value (registers in the loop).
+/// grains' records transposed four pairs at a time), then one independent
+/// evaluation per pair (pair_contact) in vector lanes, eight pairs an
+/// instruction (docs/performance.md). A pair's numbers do not depend on its
+/// block or its lane. Raises `max_xi` [m], shared by the team, to the largest
+/// overlap, once the team has passed a barrier. The laws' constants come by
+/// value (registers in the loop).
 template <class K>
 void pair_loop(const K& k, const PairStreams& streams, double lx, double ly, double dt, std::int32_t npairs,
                double& max_xi) {

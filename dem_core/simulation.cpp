@@ -96,21 +96,15 @@ void Simulation::fit_memory_to_settings(bool ledger_had_memory) {
 std::string Simulation::kernel_name() const { return dem::kernel_name(kernel_); }
 
 void Simulation::resize_memory() {
+  // Springs sized for the grains (walls) and the pairs, none without friction;
+  // resizing keeps what exists (a model change keeps persisting contacts'
+  // springs).
   const bool friction = s_.contact.frictional();
-  const std::size_t n = st_.particles.size();
-  for (auto& w : st_.history.walls) {
-    // Keep what exists (a model change keeps persisting contacts' springs).
-    auto fit = [](PairArray& a, std::size_t size) { a.resize(size, 0.0); };
-    fit(w.sx, friction ? n : 0);
-    fit(w.sy, friction ? n : 0);
-    fit(w.sz, friction ? n : 0);
-  }
-  ContactMemory& m = st_.history.pairs;
-  const std::size_t np = st_.neighbors.pairs();
-  auto fit = [](PairArray& a, std::size_t size) { a.resize(size, 0.0); };
-  fit(m.sx, friction ? np : 0);
-  fit(m.sy, friction ? np : 0);
-  fit(m.sz, friction ? np : 0);
+  const auto fit = [friction](ContactMemory& m, std::size_t size) {
+    for (PairArray* a : {&m.sx, &m.sy, &m.sz}) a->resize(friction ? size : 0, 0.0);
+  };
+  for (ContactMemory& w : st_.history.walls) fit(w, st_.particles.size());
+  fit(st_.history.pairs, st_.neighbors.pairs());
 }
 
 void Simulation::rebuild() { rebuild_at(st_.step); }
