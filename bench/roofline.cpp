@@ -1,6 +1,7 @@
 // The roofline's measurements (docs/performance.md, "Roofline"): what this
-// CPU allows (memory bandwidth at the pair phase's working set, beyond the
-// caches, and in each core's own caches; vector multiply-add and
+// CPU allows (memory bandwidth at the pair phase's working set, for its own
+// mix of streams, beyond the caches, and in each core's own caches; the
+// grains' records loaded through the pairs' indices; vector multiply-add and
 // square-root/divide throughput, with the project's own flags: -O3
 // -march=native -ffp-contract=off, so a multiply and an add are two
 // instructions, as in the pair loop), and the phases of a step
