@@ -30,6 +30,20 @@ using namespace regoseis;
 
 void set_threads(benchmark::State& state) { omp_set_num_threads(static_cast<int>(state.range(0))); }
 
+/// The reference column after its warm-up, its kinematics packed as the pair
+/// loop reads them (GrainKinematics).
+struct PackedColumn {
+  dem::Simulation sim;
+  dem::ForceWorkspace ws;
+  const dem::NeighborList& neighbors() const { return sim.neighbors(); }
+  std::int32_t pairs() const { return static_cast<std::int32_t>(sim.neighbors().pairs()); }
+};
+PackedColumn packed_column() {
+  PackedColumn c{bench::reference_after_warmup(), {}};
+  dem::pack_kinematics(c.sim.particles(), c.sim.settings().time_step_s, c.ws);
+  return c;
+}
+
 // ------------------------------------------------------------- the ceilings
 
 /// STREAM's triad a = b + s c over three arrays of `range(1)` KiB in all:
@@ -144,20 +158,18 @@ void BM_SqrtDivPeak(benchmark::State& state) {
 }
 BENCHMARK(BM_SqrtDivPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMicrosecond);
 
-/// Indexed loads as the pair loop makes them: for each of 8192 pairs in the
-/// reference column's order (grain i by row, its partner j), the ten doubles
-/// of both grains' packed kinematics (GrainKinematics, 96 bytes a grain, 3600
+/// Indexed loads one double at a time: for each of the reference column's
+/// pairs in its order (grain i by row, its partner j), the ten doubles of
+/// both grains' packed kinematics (GrainKinematics, 96 bytes a grain, 3600
 /// grains: 345 KB, in the core's own cache), summed so that nothing is
-/// dropped. Items are doubles loaded through an index.
+/// dropped; the vectoriser makes gathers of them. Items are doubles loaded
+/// through an index.
 void BM_GatherPeak(benchmark::State& state) {
   set_threads(state);
-  const auto c = validation::reference_column();
-  dem::Simulation sim(c.settings, c.grains);
-  const dem::NeighborList& nl = sim.neighbors();
-  const auto np = static_cast<std::int32_t>(nl.pairs());
-  dem::ForceWorkspace ws;
-  dem::pack_kinematics(sim.particles(), c.settings.time_step_s, ws);
-  const dem::GrainKinematics* __restrict kin = ws.kin.data();
+  const PackedColumn c = packed_column();
+  const dem::NeighborList& nl = c.neighbors();
+  const std::int32_t np = c.pairs();
+  const dem::GrainKinematics* __restrict kin = c.ws.kin.data();
   const std::int32_t* __restrict row = nl.row.data();
   const std::int32_t* __restrict partner = nl.partner.data();
   std::vector<double> out(static_cast<std::size_t>(np));
@@ -185,12 +197,10 @@ BENCHMARK(BM_GatherPeak)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Uni
 void BM_RecordLoadPeak(benchmark::State& state) {
   typedef double Four __attribute__((vector_size(32)));
   set_threads(state);
-  const dem::Simulation sim = bench::reference_after_warmup();
-  const dem::NeighborList& nl = sim.neighbors();
-  const auto np = static_cast<std::int32_t>(nl.pairs());
-  dem::ForceWorkspace ws;
-  dem::pack_kinematics(sim.particles(), sim.settings().time_step_s, ws);
-  const Four* __restrict rows = reinterpret_cast<const Four*>(ws.kin.data());
+  const PackedColumn c = packed_column();
+  const dem::NeighborList& nl = c.neighbors();
+  const std::int32_t np = c.pairs();
+  const Four* __restrict rows = reinterpret_cast<const Four*>(c.ws.kin.data());
   const std::int32_t* __restrict row = nl.row.data();
   const std::int32_t* __restrict partner = nl.partner.data();
   for (auto _ : state) {
@@ -230,18 +240,18 @@ void BM_PairStreamPeak(benchmark::State& state) {
   double* __restrict sx = in[2].data();
   double* __restrict sy = in[3].data();
   double* __restrict sz = in[4].data();
-  double* __restrict o[10];
-  for (int a = 0; a < 10; ++a) o[a] = out[a].data();
-  double* __restrict o0 = o[0];
-  double* __restrict o1 = o[1];
-  double* __restrict o2 = o[2];
-  double* __restrict o3 = o[3];
-  double* __restrict o4 = o[4];
-  double* __restrict o5 = o[5];
-  double* __restrict o6 = o[6];
-  double* __restrict o7 = o[7];
-  double* __restrict o8 = o[8];
-  double* __restrict o9 = o[9];
+  // One restrict name an array: through an array of pointers GCC cannot
+  // prove them distinct, and would not vectorise the loop.
+  double* __restrict o0 = out[0].data();
+  double* __restrict o1 = out[1].data();
+  double* __restrict o2 = out[2].data();
+  double* __restrict o3 = out[3].data();
+  double* __restrict o4 = out[4].data();
+  double* __restrict o5 = out[5].data();
+  double* __restrict o6 = out[6].data();
+  double* __restrict o7 = out[7].data();
+  double* __restrict o8 = out[8].data();
+  double* __restrict o9 = out[9].data();
   const std::int32_t* __restrict row = nl.row.data();
   const std::int32_t* __restrict partner = nl.partner.data();
   const std::int8_t* __restrict shx = nl.shift_x.data();
@@ -378,15 +388,13 @@ BENCHMARK(BM_PairPhase)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit
 /// loop makes them. The pair phase less this is its laws' pass.
 void BM_PairGeometry(benchmark::State& state) {
   set_threads(state);
-  const dem::Simulation sim = bench::reference_after_warmup();
-  const dem::NeighborList& nl = sim.neighbors();
-  const auto np = static_cast<std::int32_t>(nl.pairs());
-  dem::ForceWorkspace ws;
-  dem::pack_kinematics(sim.particles(), sim.settings().time_step_s, ws);
-  const dem::PairIndices pairs{ws.kin.data(), nl.row.data(), nl.partner.data(), nl.shift_x.data(),
+  const PackedColumn c = packed_column();
+  const dem::NeighborList& nl = c.neighbors();
+  const std::int32_t np = c.pairs();
+  const dem::PairIndices pairs{c.ws.kin.data(), nl.row.data(), nl.partner.data(), nl.shift_x.data(),
                                nl.shift_y.data()};
   const std::int32_t nblocks = (np + dem::kPairBlock - 1) / dem::kPairBlock;
-  const double lx = sim.domain().lx, ly = sim.domain().ly;
+  const double lx = c.sim.domain().lx, ly = c.sim.domain().ly;
   for (auto _ : state) {
 #pragma omp parallel
     {

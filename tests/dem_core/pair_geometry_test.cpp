@@ -20,15 +20,17 @@ TEST(PairGeometry, EverySlotHoldsItsOwnPairsGeometryForEveryBlockLength) {
   std::vector<GrainKinematics> kin(kGrains);
   for (int i = 0; i < kGrains; ++i) {
     const double a = 1.0 + 0.013 * i;
-    kin[i] = GrainKinematics{a, 2 * a + 0.1, 3 * a - 0.2, 0.01 + 1e-4 * i,
-                             -a, 0.5 * a, 0.25 - a, 0.0,
+    kin[i] = GrainKinematics{a, 2 * a + 0.1, 3 * a - 0.2, 0.01 + 1e-4 * i, -a, 0.5 * a, 0.25 - a, 0.0,
                              7 * a, -3 * a, 0.125 * a, 0.0};
   }
   constexpr int kPairs = kPairBlock + 9;
   std::vector<std::int32_t> row(kPairs), partner(kPairs);
   std::vector<std::int8_t> shx(kPairs), shy(kPairs);
   std::uint32_t state = 12345;  // a linear congruential sequence (Numerical Recipes' constants)
-  auto next_grain = [&state] { return static_cast<std::int32_t>((state = state * 1664525u + 1013904223u) >> 16) % kGrains; };
+  auto next_grain = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<std::int32_t>(state >> 16) % kGrains;
+  };
   for (int q = 0; q < kPairs; ++q) {
     row[q] = next_grain();
     partner[q] = next_grain();
