@@ -26,7 +26,6 @@ void write_cursor(io::H5Group g, const ProtocolCursor& c) {
   g.attribute("start_pressure_pa", c.start_pressure_pa);
   g.attribute("steady_checks", static_cast<std::int64_t>(c.steady_checks));
   g.attribute("rest_attempts", static_cast<std::int64_t>(c.rest_attempts));
-  g.attribute("stiffened", static_cast<std::int64_t>(c.stiffened));
   g.attribute("next_check_s", c.next_check_s);
   g.attribute("check_interval_s", c.check_interval_s);
   g.attribute("modes_valid", static_cast<std::int64_t>(c.modes_valid));
@@ -66,7 +65,6 @@ ProtocolCursor read_cursor(const io::H5InGroup& g) {
   c.start_pressure_pa = g.attribute_double("start_pressure_pa");
   c.steady_checks = static_cast<int>(g.attribute_int("steady_checks"));
   c.rest_attempts = static_cast<int>(g.attribute_int("rest_attempts"));
-  c.stiffened = g.attribute_int("stiffened") != 0;
   c.next_check_s = g.attribute_double("next_check_s");
   c.check_interval_s = g.attribute_double("check_interval_s");
   c.modes_valid = g.attribute_int("modes_valid") != 0;

@@ -11,7 +11,7 @@
 namespace regoseis::column {
 
 inline constexpr const char* kCheckpointLayout = "regoseis-checkpoint";
-inline constexpr int kCheckpointLayoutVersion = 3;  // 3: the stiffening phase; 2: per-grain ledger powers
+inline constexpr int kCheckpointLayoutVersion = 2;  // 2: the ledger keeps per-grain powers
 
 /// Writes (temporary file, fsync, rename; replaces an older checkpoint).
 void write_checkpoint(const std::string& path, const ColumnScene& scene, const Checkpoint& ck);

@@ -13,7 +13,7 @@
 
 namespace regoseis::column {
 
-enum class Phase { settle, ramp, decompress, relax, wait, stiffen, record, done };
+enum class Phase { settle, ramp, decompress, relax, wait, record, done };
 const char* phase_name(Phase p);
 
 /// Time spent in one phase.
@@ -51,7 +51,6 @@ struct ProtocolCursor {
   // Relaxation: consecutive steady checks and the check clock.
   int steady_checks = 0;
   int rest_attempts = 0;         // relaxations run again after an unsteady wait
-  bool stiffened = false;        // the modulus is back at the material's (relax_stiffness_level)
   double next_check_s = 0, check_interval_s = 0;
   // The dissipation's measured modes and when they were measured.
   bool modes_valid = false;

@@ -29,14 +29,6 @@ double relaxation_limit_s(const ProtocolSpec& pr, double pressure_pa, double den
                                       rearrangement_rate_per_s(pressure_pa, density_kg_m3, mean_diameter_m));
 }
 
-double relaxation_modulus_pa(const ProtocolSpec& pr, const Material& material, double pressure_pa) {
-  const double e = material.youngs_modulus_pa;
-  if (pr.relax_stiffness_level == 0) return e;
-  // E* = kappa^(3/2) P, and E scales as E*.
-  const double e_star = std::pow(pr.relax_stiffness_level, 1.5) * pressure_pa;
-  return std::min(e, e * e_star / material.effective_modulus_pa());
-}
-
 namespace detail {
 
 /// The affine (Voigt) constrained modulus C = (1/V) sum k l^2 n_z^4 over

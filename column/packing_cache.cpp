@@ -50,7 +50,6 @@ std::string packing_key_text(const ColumnScene& s, const std::string& history) {
   if (q.steady_unbalanced_force_ratio > 0) t << " unbalanced " << q.steady_unbalanced_force_ratio;
   if (q.drag_rearrangement_fraction > 0) t << " rearrangement_drag " << q.drag_rearrangement_fraction;
   if (q.relax_max_rearrangement_times > 0) t << " relax_rearrangements " << q.relax_max_rearrangement_times;
-  if (q.relax_stiffness_level > 0) t << " stiffness_level " << q.relax_stiffness_level;
   if (q.steady_kick_energy_fraction > 0)
     t << " kick_energy " << q.steady_kick_energy_fraction << " reference_kick "
       << (q.steady_kick_speed_m_s > 0 ? q.steady_kick_speed_m_s : q.kick_speed_m_s);

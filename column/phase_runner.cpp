@@ -27,7 +27,9 @@ double total_mass(const ParticleStore& p) {
 QuietStepper::QuietStepper(const ColumnScene& scene, const ParticleStore& p) : scene_(scene) {
   r_min_ = *std::min_element(p.radius.begin(), p.radius.end());
   m_min_ = sphere_mass(r_min_, scene.material.density_kg_m3);
+  kn_min_ = HertzNormal::stiffness(scene.material.effective_modulus_pa(), 0.5 * r_min_);
   floor_ = automatic_time_step(p, scene.material, 10.0, scene.numerics.time_step_fraction).time_step_s;
+  ceiling_ = 10 * rayleigh_time(r_min_, scene.material);
 }
 
 double QuietStepper::choose(const Simulation& sim, double previous) const {
@@ -49,13 +51,10 @@ double QuietStepper::choose(const Simulation& sim, double previous) const {
   for (double o : sim.forces().overlap) xi = std::max(xi, o);
   for (const auto& w : sim.forces().walls)
     for (double o : w.overlap) xi = std::max(xi, o);
-  // The modulus the contacts have now: lowered in a relaxation (relax.cpp).
-  const Material& material = sim.settings().contact.material;
-  const double kn_min = HertzNormal::stiffness(material.effective_modulus_pa(), 0.5 * r_min_);
-  const double v = std::max({std::sqrt(v2), speed_for_overlap(0.5 * m_min_, kn_min, xi), 1e-9});
+  const double v = std::max({std::sqrt(v2), speed_for_overlap(0.5 * m_min_, kn_min_, xi), 1e-9});
   double dt = scene_.numerics.quiet_time_step_fraction *
-              hertz_collision_time(0.5 * m_min_, 0.5 * r_min_, material.effective_modulus_pa(), v);
-  dt = std::clamp(dt, floor_, 10 * rayleigh_time(r_min_, material));
+              hertz_collision_time(0.5 * m_min_, 0.5 * r_min_, scene_.material.effective_modulus_pa(), v);
+  dt = std::clamp(dt, floor_, ceiling_);
   if (previous > 0) dt = std::min(dt, 1.25 * previous);
   return dt;
 }

@@ -28,8 +28,8 @@ double total_mass(const dem::ParticleStore& p);
 /// The time step in quiet phases, from the state: a fraction of the collision
 /// time of the two smallest grains at the larger of the fastest relative speed
 /// of listed pairs and wall contacts, and the speed whose collision would reach
-/// the largest overlap present (timestep.hpp), with the contacts' modulus as it
-/// is now. Changes are bounded: at most x1.25 up per update, any amount down.
+/// the largest overlap present (timestep.hpp). Changes are bounded: at most
+/// x1.25 up per update, any amount down.
 class QuietStepper {
  public:
   QuietStepper(const ColumnScene& scene, const dem::ParticleStore& p);
@@ -37,7 +37,7 @@ class QuietStepper {
 
  private:
   const ColumnScene& scene_;
-  double r_min_ = 0, m_min_ = 0, floor_ = 0;
+  double r_min_ = 0, m_min_ = 0, kn_min_ = 0, floor_ = 0, ceiling_ = 0;
 };
 
 /// Polls the caller's stop request after every step, saves periodic

@@ -21,7 +21,6 @@ const char* phase_name(Phase p) {
     case Phase::decompress: return "decompress";
     case Phase::relax: return "relax";
     case Phase::wait: return "wait";
-    case Phase::stiffen: return "stiffen";
     case Phase::record: return "record";
     case Phase::done: return "done";
   }
@@ -30,16 +29,11 @@ const char* phase_name(Phase p) {
 
 namespace {
 
-/// Steps 3 to 6, from a column loaded without gravity: to P (already there
+/// Steps 3 to 5, from a column loaded without gravity: to P (already there
 /// after the gravity ramp: the decompression is empty), relax, wait, and relax
-/// again while the wait finds the column not at rest; relaxed with a lowered
-/// modulus, the modulus raised back, and relax and wait again.
+/// again while the wait finds the column not at rest.
 void bring_to_pressure(detail::PhaseContext& c, detail::Dissipation& dissipation) {
   detail::decompress_phase(c, dissipation);
-  do detail::relax_phase(c, dissipation);
-  while (detail::wait_phase(c, dissipation));
-  if (c.cur.phase != Phase::stiffen) return;
-  detail::stiffen_phase(c, dissipation);
   do detail::relax_phase(c, dissipation);
   while (detail::wait_phase(c, dissipation));
 }

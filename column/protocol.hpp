@@ -166,12 +166,6 @@ double relaxation_drag_per_s(const ProtocolSpec& pr, double lowest_mode_rad_s, d
 /// (protocol step 4, docs/column.md).
 double relaxation_limit_s(const ProtocolSpec& pr, double pressure_pa, double density_kg_m3, double mean_diameter_m);
 
-/// The contact modulus of the relaxation at P [Pa]: the Young's modulus that
-/// gives the stiffness level relax_stiffness_level, kappa = (E* / P)^(2/3)
-/// with E* = E / (2 (1 - nu^2)) the Hertz contact modulus, or the material's
-/// where that is lower or the level is off (protocol step 4, docs/column.md).
-double relaxation_modulus_pa(const ProtocolSpec& pr, const dem::Material& material, double pressure_pa);
-
 /// The piston's mass and damping for a scene: a mass of one layer of grains
 /// (or the scene's), and about critical damping of the piston on the column's
 /// lowest mode at pressure P (a wave speed estimated from Hertz contacts in a

@@ -217,11 +217,6 @@ void ColumnScene::validate() const {
           "a number of column transits in [0.1, 1000] [-]", pr.pressure_ramp_transits);
   require(within(pr.piston_damping_fraction, 0, 10), "protocol.piston_damping_fraction",
           "a fraction of critical damping in [0, 10] [-]", pr.piston_damping_fraction);
-  require(pr.relax_stiffness_level == 0 || within(pr.relax_stiffness_level, 1e3, 1e12),
-          "protocol.relax_stiffness_level",
-          "0 (off) or a stiffness level (E* / P)^(2/3) in [1e3, 1e12]: below 1e3 the overlaps exceed 1e-3 of a "
-          "diameter and the packing is no longer that of rigid grains [-]",
-          pr.relax_stiffness_level);
   require(pr.rest_attempts >= 0 && pr.rest_attempts <= 20, "protocol.rest_attempts",
           "a number of further relaxations in [0, 20] [-]", static_cast<double>(pr.rest_attempts));
 

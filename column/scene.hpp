@@ -107,12 +107,6 @@ struct ProtocolSpec {
   // a little to find a static packing does so instead of creeping); 0: off [-]
   double drag_rearrangement_fraction = 0;
   double piston_damping_fraction = 0.05;    // of the piston's critical damping on the column [-]
-  // The relaxation and its waits with the contact modulus lowered to where the
-  // stiffness level kappa = (E* / P)^(2/3) (Agnolin & Roux 2007) is this, never
-  // above the material's; then the modulus is raised back at the pace of the
-  // pressure ramps, the springs following, and the column relaxes and waits
-  // again. 0: the material's modulus throughout [-]
-  double relax_stiffness_level = 0;
   // A column not at rest after the wait (the drag off, the wave's restitution)
   // is relaxed and waited again, at most this many times [-]
   int rest_attempts = 0;

@@ -144,7 +144,7 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
       reject_settling_keys(pr, {"gravity_m_s2", "settle_time_s", "relax_max_s", "piston_mass_kg", "settle_drag_per_s",
                                 "drag_mode_fraction", "drag_rearrangement_fraction", "pressure_ramp_transits",
                                 "relax_max_rearrangement_times",
-                                "piston_damping_fraction", "rest_attempts", "relax_stiffness_level", "steady"});
+                                "piston_damping_fraction", "rest_attempts", "steady"});
       q.wait_s = 0;
     }
     q.gravity_m_s2 = gravity ? pr.number_or("gravity_m_s2", q.gravity_m_s2, io::half_open(0, 1000, "m/s^2")) : 0.0;
@@ -168,7 +168,6 @@ ColumnScene parse_scene(const io::TomlDocument& doc) {
     q.piston_damping_fraction =
         pr.number_or("piston_damping_fraction", q.piston_damping_fraction, io::closed(0, 10, "-"));
     q.rest_attempts = static_cast<int>(pr.integer_or("rest_attempts", q.rest_attempts, 0, 20));
-    q.relax_stiffness_level = pr.number_or("relax_stiffness_level", q.relax_stiffness_level, io::closed(0, 1e12, "-"));
     if (auto st = pr.optional_table("steady")) {
       q.steady_kinetic_fraction =
           st->number_or("kinetic_fraction", q.steady_kinetic_fraction, io::within(physical::kSteadyKineticFraction));

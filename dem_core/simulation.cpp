@@ -420,14 +420,6 @@ void Simulation::set_contact_model(const ContactModel& model) {
   fit_memory_to_settings(ledger_was_on);
 }
 
-void Simulation::scale_tangential_springs(double factor) {
-  if (!(std::isfinite(factor) && factor > 0))
-    throw ConfigError("tangential spring factor", "a factor > 0 [-]", format_value(factor));
-  auto scale = [factor](ContactMemory& m) { m.for_each_array([factor](PairArray& a) { for (double& v : a) v *= factor; }); };
-  scale(st_.history.pairs);
-  for (ContactMemory& w : st_.history.walls) scale(w);
-}
-
 void Simulation::add_velocity(const std::vector<std::int32_t>& grains, Vec3 dv) {
   ParticleStore& p = st_.particles;
   double added = 0;

@@ -70,11 +70,6 @@ class Simulation {
   /// Replaces the contact model (e.g. restitution 0.1 -> 0.5, ledger on); keeps
   /// the history of contacts that persist.
   void set_contact_model(const ContactModel& model);
-  /// Multiplies every stored tangential spring (pairs and walls) by `factor`.
-  /// With the modulus changed by s and the springs by s^(-2/3), Hertz and
-  /// Mindlin give the same forces once the overlaps follow by s^(-2/3): a
-  /// quasi-static change of stiffness then keeps the network's forces.
-  void scale_tangential_springs(double factor);
   /// Adds dv to the velocity of grains (indices); the kinetic energy added is
   /// booked as external work in the ledger.
   void add_velocity(const std::vector<std::int32_t>& grains, Vec3 dv);

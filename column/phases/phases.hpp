@@ -1,5 +1,5 @@
 // The protocol's phases (docs/method.md §2), one file each: settle (with the
-// release of gravity), decompress, relax, wait, stiffen and the wave (record). A phase
+// release of gravity), decompress, relax, wait and the wave (record). A phase
 // reads and writes only the simulation and the cursor, sets itself up once
 // (cursor.entered) and ends through the phase log, which moves the cursor on;
 // so cursor + simulation state is a checkpoint between any two steps.
@@ -36,12 +36,5 @@ void relax_phase(PhaseContext& c, Dissipation& dissipation);
 /// 5. Drag off, the wave's restitution, wait (wait.cpp). Returns true when the
 /// column is not at rest after it and must relax again (cursor back at relax).
 bool wait_phase(PhaseContext& c, Dissipation& dissipation);
-/// 6. After a relaxation with a lowered modulus: the modulus back to the
-/// material's quasi-statically, the springs following (stiffen.cpp).
-void stiffen_phase(PhaseContext& c, Dissipation& dissipation);
-
-/// The scene's contact model at `restitution` with the modulus the simulation
-/// has now (lowered in the relaxation, stiffen.cpp).
-dem::ContactModel quiet_contact_model(const PhaseContext& c, double restitution);
 
 }  // namespace regoseis::column::detail

@@ -12,17 +12,6 @@ void relax_phase(PhaseContext& c, Dissipation& dissipation) {
   ProtocolCursor& cur = c.cur;
   if (!cur.entered) {
     cur.entered = true;
-    if (!cur.stiffened) {
-      // Relax with the modulus lowered to the stiffness level (docs/column.md,
-      // step 4): at rest the contact forces do not depend on it, and the time
-      // step grows as E^(-2/5). The springs are kept: with the modulus the
-      // tangential forces scale as the normal ones, so no contact slides.
-      dem::ContactModel m = c.sim.settings().contact;
-      m.material.youngs_modulus_pa =
-          relaxation_modulus_pa(c.scene.protocol, c.scene.material, c.scene.protocol.overburden_pa);
-      if (m.material.youngs_modulus_pa != c.sim.settings().contact.material.youngs_modulus_pa)
-        c.sim.set_contact_model(m);
-    }
     cur.steady_checks = 0;
     cur.check_interval_s = std::max(5e-4, dissipation.modes().transit_s);
     cur.next_check_s = 0;

@@ -16,20 +16,16 @@ bool wait_phase(PhaseContext& c, Dissipation& dissipation) {
   if (!cur.entered) {
     cur.entered = true;
     c.sim.set_background_damping(0.0);
-    c.sim.set_contact_model(quiet_contact_model(c, scene.contact.wave_restitution));
+    c.sim.set_contact_model(scene.contact_model(scene.contact.wave_restitution, false));
   }
   c.runner.run(Phase::wait, scene.protocol.wait_s, [](double) { return false; });
   if (cur.rest_attempts < scene.protocol.rest_attempts && !report_packing(c.sim, scene).steady) {
     // Back to the relaxation's restitution and drag, from the column as it stands.
     ++cur.rest_attempts;
-    c.sim.set_contact_model(quiet_contact_model(c, scene.contact.settle_restitution));
+    c.sim.set_contact_model(scene.contact_model(scene.contact.settle_restitution, false));
     dissipation.apply_relaxation(scene.protocol.overburden_pa);
     c.log.done(Phase::wait, Phase::relax);
     return true;
-  }
-  if (c.sim.settings().contact.material.youngs_modulus_pa != scene.material.youngs_modulus_pa) {
-    c.log.done(Phase::wait, Phase::stiffen);
-    return false;
   }
   c.log.done(Phase::wait, Phase::record);
   dissipation.modes();  // the piston's critical damping at the kick, for the record
